@@ -1,0 +1,44 @@
+//! Geometry helpers: flattening, resampling and polygon measures.
+//!
+//! Everything here works on plain polylines of [`kurbo::Point`]. A *ring* is a closed polyline
+//! whose last point is *not* a repeat of the first; a *chain* is an open polyline whose two end
+//! points are both kept.
+
+pub mod flatten;
+pub mod geodesic;
+pub mod polygon;
+pub mod resample;
+
+pub use kurbo::Point;
+
+/// A closed polyline; the closing edge from the last point to the first is implied.
+pub type Ring = Vec<Point>;
+
+/// A region: a list of shapes, each an outer ring followed by its holes (i_overlay's layout).
+pub type Region = Vec<Vec<Ring>>;
+
+/// Converts a point into the array form that i_overlay takes.
+pub(crate) fn to_xy(p: Point) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+/// Converts i_overlay's array form into a point.
+pub(crate) fn from_xy(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+/// Converts a region into i_overlay's nested arrays.
+pub(crate) fn region_to_xy(region: &Region) -> Vec<Vec<Vec<[f64; 2]>>> {
+    region
+        .iter()
+        .map(|shape| shape.iter().map(|r| r.iter().copied().map(to_xy).collect()).collect())
+        .collect()
+}
+
+/// Converts i_overlay's nested arrays into a region.
+pub(crate) fn region_from_xy(shapes: Vec<Vec<Vec<[f64; 2]>>>) -> Region {
+    shapes
+        .into_iter()
+        .map(|shape| shape.into_iter().map(|r| r.into_iter().map(from_xy).collect()).collect())
+        .collect()
+}

@@ -1,0 +1,273 @@
+//! Reading SVG files into regions (paper step 1).
+//!
+//! usvg resolves CSS, `use`, basic shapes and transforms; every visible filled path is
+//! flattened with kurbo and the paths of one document are combined, each by its own fill rule,
+//! into one region in the document's user units (its viewBox coordinates).
+
+use crate::error::{Error, Result};
+use crate::geometry::flatten::{flatten_path, tolerance_for};
+use crate::geometry::{region_from_xy, region_to_xy, Region, Ring};
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::float::simplify::SimplifyShape;
+use kurbo::{Affine, BezPath, Rect};
+use std::path::{Path, PathBuf};
+
+/// Files larger than this are refused before parsing (64 MiB).
+pub const MAX_FILE_SIZE: u64 = 64 << 20;
+
+/// Coordinates beyond this magnitude (user units) are refused as malformed.
+pub const MAX_COORDINATE: f64 = 1e7;
+
+/// An sRGB colour with opacity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Paint {
+    /// Red, green and blue, 0–255.
+    pub rgb: [u8; 3],
+    /// Fill opacity in [0, 1].
+    pub opacity: f64,
+}
+
+impl Default for Paint {
+    fn default() -> Self {
+        Paint { rgb: [0, 0, 0], opacity: 1.0 }
+    }
+}
+
+/// One input document, reduced to what the morph needs.
+#[derive(Clone, Debug)]
+pub struct Document {
+    /// Where it came from (for messages).
+    pub path: PathBuf,
+    /// The filled area, in user units.
+    pub region: Region,
+    /// The viewBox (or `0 0 width height` without one).
+    pub view_box: Rect,
+    /// The paint of the first filled path.
+    pub fill: Paint,
+    /// What was ignored on the way, one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Reads and parses one SVG file.
+pub fn load(path: &Path) -> Result<Document> {
+    let io = |source| Error::Io { path: path.to_path_buf(), source };
+    let size = std::fs::metadata(path).map_err(io)?.len();
+    if size > MAX_FILE_SIZE {
+        return Err(Error::TooLarge { path: path.to_path_buf(), size, limit: MAX_FILE_SIZE });
+    }
+    let data = std::fs::read(path).map_err(io)?;
+    parse(&data, path)
+}
+
+/// Parses SVG data; `path` only names the document in messages.
+pub fn parse(data: &[u8], path: &Path) -> Result<Document> {
+    let not_svg = |reason: String| Error::NotSvg { path: path.to_path_buf(), reason };
+    let text = std::str::from_utf8(data).map_err(|_| not_svg("not UTF-8 text".into()))?;
+    let xml = usvg::roxmltree::Document::parse(text).map_err(|e| not_svg(e.to_string()))?;
+    let tree = usvg::Tree::from_xmltree(&xml, &usvg::Options::default())
+        .map_err(|e| not_svg(e.to_string()))?;
+
+    let size = tree.size();
+    let (view_box, canvas_to_user) = view_box_of(&xml, size.width() as f64, size.height() as f64);
+    let tolerance = tolerance_for(view_box.width().hypot(view_box.height()));
+    let mut doc = Document {
+        path: path.to_path_buf(),
+        region: Vec::new(),
+        view_box,
+        fill: Paint::default(),
+        warnings: unsupported_elements(&xml),
+    };
+    let mut walker = Walker { canvas_to_user, tolerance, shapes: Vec::new(), fill: None, doc: &mut doc };
+    walker.group(tree.root());
+    let shapes = std::mem::take(&mut walker.shapes);
+    let fill = walker.fill;
+    doc.fill = fill.unwrap_or_default();
+    if shapes.is_empty() {
+        let detail = if doc.warnings.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", doc.warnings.join("; "))
+        };
+        return Err(Error::NoGeometry { path: path.to_path_buf(), detail });
+    }
+    let all: Vec<Vec<Vec<[f64; 2]>>> = shapes.into_iter().flat_map(|r| region_to_xy(&r)).collect();
+    doc.region = region_from_xy(all.simplify_shape_as::<i64>(FillRule::NonZero));
+    if doc.region.is_empty() {
+        return Err(Error::NoGeometry { path: path.to_path_buf(), detail: " (all filled paths have zero area)".into() });
+    }
+    Ok(doc)
+}
+
+struct Walker<'a> {
+    canvas_to_user: Affine,
+    tolerance: f64,
+    shapes: Vec<Region>,
+    fill: Option<Paint>,
+    doc: &'a mut Document,
+}
+
+impl Walker<'_> {
+    fn group(&mut self, g: &usvg::Group) {
+        if g.clip_path().is_some() || g.mask().is_some() || !g.filters().is_empty() {
+            self.warn("clip paths, masks and filters are ignored");
+        }
+        for node in g.children() {
+            match node {
+                usvg::Node::Group(g) => self.group(g),
+                usvg::Node::Path(p) => self.path(p),
+                usvg::Node::Image(_) => self.warn("images are ignored"),
+                usvg::Node::Text(_) => self.warn("text is ignored"),
+            }
+        }
+    }
+
+    fn path(&mut self, p: &usvg::Path) {
+        if !p.is_visible() {
+            return;
+        }
+        let Some(fill) = p.fill() else {
+            if p.stroke().is_some() {
+                self.warn("stroke-only paths are ignored (only filled areas morph)");
+            }
+            return;
+        };
+        if p.stroke().is_some() {
+            self.warn("strokes are ignored (only filled areas morph)");
+        }
+        let t = p.abs_transform();
+        let abs = Affine::new([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from));
+        let bez = to_bez(p.data(), self.canvas_to_user * abs);
+        let rings: Vec<Ring> = flatten_path(&bez, self.tolerance);
+        if rings.iter().flatten().any(|q| q.x.abs() > MAX_COORDINATE || q.y.abs() > MAX_COORDINATE) {
+            self.warn("a path with coordinates beyond 1e7 is ignored");
+            return;
+        }
+        let rule = match fill.rule() {
+            usvg::FillRule::NonZero => FillRule::NonZero,
+            usvg::FillRule::EvenOdd => FillRule::EvenOdd,
+        };
+        let xy: Vec<Vec<[f64; 2]>> = rings.iter().map(|r| r.iter().map(|q| [q.x, q.y]).collect()).collect();
+        let region = region_from_xy(xy.simplify_shape_as::<i64>(rule));
+        if region.is_empty() {
+            return;
+        }
+        if self.fill.is_none() {
+            self.fill = Some(paint_of(fill, self.doc));
+        }
+        self.shapes.push(region);
+    }
+
+    fn warn(&mut self, w: &str) {
+        if !self.doc.warnings.iter().any(|x| x == w) {
+            self.doc.warnings.push(w.to_string());
+        }
+    }
+}
+
+fn paint_of(fill: &usvg::Fill, doc: &mut Document) -> Paint {
+    let opacity = fill.opacity().get() as f64;
+    match fill.paint() {
+        usvg::Paint::Color(c) => Paint { rgb: [c.red, c.green, c.blue], opacity },
+        usvg::Paint::LinearGradient(g) => gradient_paint(g.stops(), opacity, doc),
+        usvg::Paint::RadialGradient(g) => gradient_paint(g.stops(), opacity, doc),
+        usvg::Paint::Pattern(_) => {
+            doc.warnings.push("pattern fill drawn as black".into());
+            Paint { rgb: [0, 0, 0], opacity }
+        }
+    }
+}
+
+fn gradient_paint(stops: &[usvg::Stop], opacity: f64, doc: &mut Document) -> Paint {
+    doc.warnings.push("gradient fill drawn as its first stop colour".into());
+    match stops.first() {
+        Some(s) => {
+            let c = s.color();
+            Paint { rgb: [c.red, c.green, c.blue], opacity: opacity * s.opacity().get() as f64 }
+        }
+        None => Paint { rgb: [0, 0, 0], opacity },
+    }
+}
+
+fn to_bez(path: &usvg::tiny_skia_path::Path, ts: Affine) -> BezPath {
+    use usvg::tiny_skia_path::PathSegment as S;
+    let pt = |p: usvg::tiny_skia_path::Point| ts * kurbo::Point::new(p.x as f64, p.y as f64);
+    let mut b = BezPath::new();
+    for seg in path.segments() {
+        match seg {
+            S::MoveTo(p) => b.move_to(pt(p)),
+            S::LineTo(p) => b.line_to(pt(p)),
+            S::QuadTo(p1, p) => b.quad_to(pt(p1), pt(p)),
+            S::CubicTo(p1, p2, p) => b.curve_to(pt(p1), pt(p2), pt(p)),
+            S::Close => b.close_path(),
+        }
+    }
+    b
+}
+
+/// The root viewBox and the map from usvg's canvas units back to user units.
+fn view_box_of(xml: &usvg::roxmltree::Document, width: f64, height: f64) -> (Rect, Affine) {
+    let root = xml.root_element();
+    let nums: Vec<f64> = root
+        .attribute("viewBox")
+        .map(|v| v.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).filter_map(|s| s.parse().ok()).collect())
+        .unwrap_or_default();
+    let canvas = Rect::new(0.0, 0.0, width, height);
+    if nums.len() != 4 || !(nums[2] > 0.0 && nums[3] > 0.0) || nums.iter().any(|v| !v.is_finite()) {
+        return (canvas, Affine::IDENTITY);
+    }
+    let vb = Rect::new(nums[0], nums[1], nums[0] + nums[2], nums[1] + nums[3]);
+    let (sx, sy) = (width / vb.width(), height / vb.height());
+    let par = root.attribute("preserveAspectRatio").unwrap_or("");
+    let to_canvas = if par.trim_start().starts_with("none") {
+        Affine::new([sx, 0.0, 0.0, sy, -vb.x0 * sx, -vb.y0 * sy])
+    } else {
+        let s = if par.contains("slice") { sx.max(sy) } else { sx.min(sy) };
+        let tx = (width - vb.width() * s) / 2.0 - vb.x0 * s;
+        let ty = (height - vb.height() * s) / 2.0 - vb.y0 * s;
+        Affine::new([s, 0.0, 0.0, s, tx, ty])
+    };
+    (vb, to_canvas.inverse())
+}
+
+/// Warnings for elements that usvg (built without text support) drops without a word.
+fn unsupported_elements(xml: &usvg::roxmltree::Document) -> Vec<String> {
+    let mut w = Vec::new();
+    if xml.descendants().any(|n| n.has_tag_name("text")) {
+        w.push("text is ignored (convert it to paths to morph it)".to_string());
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::polygon::region_area;
+
+    #[test]
+    fn even_odd_square_in_square_makes_a_hole() {
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
+            <path fill-rule="evenodd" d="M0 0H10V10H0Z M2 2H8V8H2Z"/></svg>"#;
+        let doc = parse(svg, Path::new("t.svg")).unwrap();
+        assert_eq!(doc.region.len(), 1);
+        assert_eq!(doc.region[0].len(), 2);
+        assert!((region_area(&doc.region) - 64.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn coordinates_stay_in_view_box_units() {
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" width="20" height="20" viewBox="0 0 10 10">
+            <rect x="1" y="1" width="4" height="4" fill="red"/></svg>"#;
+        let doc = parse(svg, Path::new("t.svg")).unwrap();
+        assert!((region_area(&doc.region) - 16.0).abs() < 1e-6);
+        assert_eq!(doc.fill.rgb, [255, 0, 0]);
+        assert_eq!(doc.view_box, Rect::new(0.0, 0.0, 10.0, 10.0));
+    }
+
+    #[test]
+    fn stroke_only_is_an_error_that_says_why() {
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
+            <path fill="none" stroke="black" d="M0 0L10 10"/></svg>"#;
+        let err = parse(svg, Path::new("line.svg")).unwrap_err().to_string();
+        assert!(err.contains("line.svg") && err.contains("stroke-only"), "{err}");
+    }
+}
