@@ -204,6 +204,19 @@ fn to_bez(path: &usvg::tiny_skia_path::Path, ts: Affine) -> BezPath {
     b
 }
 
+/// Places `b` in `a`'s canvas: same user units, its viewBox centred on `a`'s. Returns the
+/// output viewBox, the union of the two viewBoxes so placed, so that neither shape is cut.
+pub fn place(a: &Document, b: &mut Document) -> Rect {
+    let d = a.view_box.center() - b.view_box.center();
+    for ring in b.region.iter_mut().flatten() {
+        for p in ring.iter_mut() {
+            *p += d;
+        }
+    }
+    b.view_box = b.view_box + d;
+    a.view_box.union(b.view_box)
+}
+
 /// The root viewBox and the map from usvg's canvas units back to user units.
 fn view_box_of(xml: &usvg::roxmltree::Document, width: f64, height: f64) -> (Rect, Affine) {
     let root = xml.root_element();

@@ -1,1 +1,148 @@
-fn main() {}
+//! The `svgmorph` command line.
+
+use clap::Parser;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use svgmorph::output::{self, frames, smil};
+use svgmorph::{input, Density, Easing, Error, Morph, Options, PathShape};
+
+/// Morph one SVG shape into another the way things grow: the overlap is the core, the source's
+/// other parts are absorbed into it and the destination's grow out of it.
+#[derive(Parser, Debug)]
+#[command(name = "svgmorph", version, about, long_about = None)]
+struct Args {
+    /// Source SVG (t = 0).
+    from: PathBuf,
+    /// Destination SVG (t = 1).
+    to: PathBuf,
+    /// Write the animated SVG here ("-" for standard output).
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Write PNG frames (frame-0000.png, …) into this folder.
+    #[arg(long, value_name = "DIR")]
+    frames: Option<PathBuf>,
+    /// Frame size in pixels, WIDTHxHEIGHT (the drawing is fitted and centred).
+    #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size)]
+    size: (u32, u32),
+    /// Vertex spacing in user units (overrides --points).
+    #[arg(long, value_name = "UNITS")]
+    spacing: Option<f64>,
+    /// About how many vertices the longer outline gets.
+    #[arg(long, value_name = "N", default_value_t = svgmorph::morph::DEFAULT_POINTS)]
+    points: usize,
+    /// Keyframes in the animation, and frames written by --frames.
+    #[arg(long, value_name = "N", default_value_t = 30, value_parser = clap::value_parser!(u32).range(2..=10000))]
+    keyframes: u32,
+    /// Seconds from source to destination.
+    #[arg(long, value_name = "SECONDS", default_value_t = 2.0)]
+    duration: f64,
+    /// How often to play: a count or "indefinite".
+    #[arg(long, value_name = "N", default_value = "1")]
+    repeat: String,
+    /// Wall time to morph time: linear, ease-in, ease-out or ease-in-out.
+    #[arg(long, default_value = "ease-in-out")]
+    easing: Easing,
+    /// How Perimeter paths run: boundary (the paper), taut (pulled tight inside the part) or auto.
+    #[arg(long, value_name = "SHAPE", default_value = "auto", value_parser = parse_shape)]
+    paths: PathShape,
+    /// Decimals of written coordinates (default: enough for 1/4000 of the drawing's size).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
+    precision: Option<u8>,
+    /// Print nothing but errors.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, e.g. 512x512")?;
+    let p = |v: &str| v.trim().parse::<u32>().ok().filter(|&n| (1..=16384).contains(&n));
+    match (p(w), p(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err("width and height must be whole numbers from 1 to 16384".into()),
+    }
+}
+
+fn parse_shape(s: &str) -> Result<PathShape, String> {
+    match s {
+        "boundary" => Ok(PathShape::Boundary),
+        "taut" => Ok(PathShape::Taut),
+        "auto" => Ok(PathShape::Auto),
+        _ => Err("expected boundary, taut or auto".into()),
+    }
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("svgmorph: {e}");
+            ExitCode::from(if matches!(e, Error::Usage(_)) { 2 } else { 1 })
+        }
+    }
+}
+
+fn run(args: &Args) -> Result<(), Error> {
+    if args.output.is_none() && args.frames.is_none() {
+        return Err(Error::Usage("nothing to write: give -o FILE (or -o -) and/or --frames DIR".into()));
+    }
+    if !(args.duration.is_finite() && args.duration > 0.0) {
+        return Err(Error::Usage("--duration must be a positive number of seconds".into()));
+    }
+    let repeat = match args.repeat.as_str() {
+        "indefinite" => smil::Repeat::Indefinite,
+        n => match n.parse::<f64>() {
+            Ok(v) if v.is_finite() && v > 0.0 => smil::Repeat::Count(v),
+            _ => return Err(Error::Usage(format!("--repeat takes a positive count or \"indefinite\", not \"{n}\""))),
+        },
+    };
+    let density = match args.spacing {
+        Some(s) if s.is_finite() && s > 0.0 => Density::Spacing(s),
+        Some(_) => return Err(Error::Usage("--spacing must be a positive number".into())),
+        None if args.points >= 8 => Density::Points(args.points),
+        None => return Err(Error::Usage("--points must be at least 8".into())),
+    };
+    let a = input::load(&args.from)?;
+    let mut b = input::load(&args.to)?;
+    if !args.quiet {
+        for d in [&a, &b] {
+            for w in &d.warnings {
+                eprintln!("svgmorph: warning: {}: {w}", d.path.display());
+            }
+        }
+    }
+    let view_box = input::place(&a, &mut b);
+    let morph = Morph::new(&a.region, &b.region, &Options { density, shape: args.paths }).map_err(|e| name_pair(e, args))?;
+    let fills = (a.fill, b.fill);
+    let decimals = args.precision.map_or_else(|| output::default_decimals(view_box.width().max(view_box.height())), usize::from);
+    if let Some(out) = &args.output {
+        let anim = smil::Animation { keyframes: args.keyframes as usize, duration: args.duration, repeat, easing: args.easing, decimals };
+        let svg = smil::animated_svg(&morph, view_box, fills, &anim);
+        if out.as_os_str() == "-" {
+            use std::io::Write;
+            let mut so = std::io::stdout().lock();
+            so.write_all(svg.as_bytes())
+                .and_then(|_| so.write_all(b"\n"))
+                .map_err(|source| Error::Io { path: "standard output".into(), source })?;
+        } else {
+            output::write_atomic(out, svg.as_bytes())?;
+        }
+    }
+    if let Some(dir) = &args.frames {
+        let written = frames::write_frames(&morph, view_box, fills, dir, args.keyframes as usize, args.easing, args.size)?;
+        if !args.quiet {
+            eprintln!("svgmorph: wrote {} frames to {}", written.len(), dir.display());
+        }
+    }
+    Ok(())
+}
+
+/// Errors about the pair (not one file) name both files.
+fn name_pair(e: Error, args: &Args) -> Error {
+    let pair = format!("{} -> {}", args.from.display(), args.to.display());
+    match e {
+        Error::NoCrossing(m) => Error::NoCrossing(format!("{pair}: {m}")),
+        Error::Unsupported(m) => Error::Unsupported(format!("{pair}: {m}")),
+        other => other,
+    }
+}

@@ -1,0 +1,106 @@
+//! Topological distance and the split of a part into its two sides (paper step 4).
+//!
+//! The paper gives every vertex of a part its topological distance d(v): the number of edges
+//! along the boundary to the nearer intersection vertex, positive on C_out and negative on C_in.
+//! Each part then has two sides, the vertices nearer v_I0 and those nearer v_I1. Counting edges
+//! splits a curled part badly (its inner wall is shorter than its outer wall, so the "top" by
+//! count is not the tip), so svgmorph splits by geodesic distance inside the part instead: a
+//! vertex belongs to the side of the intersection vertex it is nearer to, walking inside the
+//! part. On a symmetric part both rules agree.
+
+use crate::chains::Part;
+use crate::geometry::geodesic::Triangulation;
+use crate::geometry::Point;
+
+/// The paper's topological distances: `(d on C_out, d on C_in)`, each indexed like its chain.
+pub fn topological_distances(part: &Part) -> (Vec<i64>, Vec<i64>) {
+    let d = |len: usize, sign: i64| -> Vec<i64> {
+        (0..len).map(|k| sign * k.min(len - 1 - k) as i64).collect()
+    };
+    (d(part.c_out.len(), 1), d(part.c_in.len(), -1))
+}
+
+/// How many interior vertices of each chain belong to the side of v_I0 (the rest belong to v_I1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Split {
+    /// Interior C_out vertices on the v_I0 side: `c_out[1..=out]`.
+    pub out: usize,
+    /// Interior C_in vertices on the v_I0 side: `c_in[1..=inner]`.
+    pub inner: usize,
+}
+
+/// The part's outline as one ring: C_out from v_I0 to v_I1, then C_in back, ends not repeated.
+pub fn part_ring(part: &Part) -> Vec<Point> {
+    let mut ring = part.c_out.clone();
+    ring.extend(part.c_in[1..part.c_in.len() - 1].iter().rev());
+    ring
+}
+
+/// Splits by the paper's topological distance: the first half of each chain by count.
+pub fn split_by_count(part: &Part) -> Split {
+    let m = part.c_out.len() - 2;
+    let n = part.c_in.len() - 2;
+    Split { out: m.div_ceil(2), inner: n.div_ceil(2) }
+}
+
+/// Splits by geodesic distance to v_I0 and v_I1 inside the part; by count if the part
+/// cannot be triangulated.
+pub fn split_by_geodesic(part: &Part) -> Split {
+    let ring = part_ring(part);
+    let Some(tri) = Triangulation::new(&ring) else {
+        return split_by_count(part);
+    };
+    let i1 = part.c_out.len() - 1;
+    let (g0, g1) = (tri.edge_distances(0), tri.edge_distances(i1));
+    let m = part.c_out.len() - 2;
+    let n = part.c_in.len() - 2;
+    let out = (1..=m).take_while(|&k| g0[k] <= g1[k]).count();
+    // C_in vertex j (1..=n) sits at ring index i1 + (n + 1 - j).
+    let inner = (1..=n).take_while(|&j| g0[i1 + n + 1 - j] <= g1[i1 + n + 1 - j]).count();
+    Split { out, inner }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chains::PartKind;
+
+    /// A part shaped like a tall house: C_in is the 4-wide base, C_out goes up and over.
+    fn hand_made() -> Part {
+        let p = |x: f64, y: f64| Point::new(x, y);
+        Part {
+            kind: PartKind::Grown,
+            c_out: vec![p(0.0, 0.0), p(0.0, 2.0), p(0.0, 4.0), p(2.0, 6.0), p(4.0, 4.0), p(4.0, 2.0), p(4.0, 0.0)],
+            c_in: vec![p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0), p(3.0, 0.0), p(4.0, 0.0)],
+        }
+    }
+
+    #[test]
+    fn topological_distances_count_edges_to_the_nearer_intersection() {
+        let (out, inn) = topological_distances(&hand_made());
+        assert_eq!(out, vec![0, 1, 2, 3, 2, 1, 0]);
+        assert_eq!(inn, vec![0, -1, -2, -1, 0]);
+    }
+
+    #[test]
+    fn symmetric_part_splits_at_its_apex_either_way() {
+        let part = hand_made();
+        assert_eq!(split_by_count(&part), Split { out: 3, inner: 2 });
+        let g = split_by_geodesic(&part);
+        // The apex (2,6) and the base middle (2,0) are equidistant; ties go to v_I0's side.
+        assert_eq!(g, Split { out: 3, inner: 2 });
+    }
+
+    #[test]
+    fn lopsided_part_splits_where_the_walk_inside_is_even() {
+        // The same base with a long left wall: the far end of the top is now nearer v_I1.
+        let p = |x: f64, y: f64| Point::new(x, y);
+        let part = Part {
+            kind: PartKind::Grown,
+            c_out: vec![p(0.0, 0.0), p(0.0, 3.0), p(0.0, 6.0), p(0.0, 9.0), p(2.0, 9.0), p(4.0, 9.0), p(4.0, 0.0)],
+            c_in: vec![p(0.0, 0.0), p(4.0, 0.0)],
+        };
+        assert_eq!(split_by_count(&part).out, 3);
+        assert_eq!(split_by_geodesic(&part).out, 4);
+    }
+}

@@ -1,0 +1,53 @@
+//! PNG frames rendered with resvg, one per keyframe, on all cores.
+
+use super::{smil::static_svg, write_atomic};
+use crate::error::{Error, Result};
+use crate::input::Paint;
+use crate::timeline::{key_times, Easing};
+use crate::Morph;
+use kurbo::Rect;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Renders one frame of the morph at morph time `t` into a pixmap of `size` pixels; the view box
+/// is fitted and centred.
+pub fn render(morph: &Morph, view_box: Rect, fills: (Paint, Paint), t: f64, size: (u32, u32)) -> Result<resvg::tiny_skia::Pixmap> {
+    let svg = static_svg(morph, view_box, fills, t, 6);
+    let tree = usvg::Tree::from_str(&svg, &usvg::Options::default())
+        .map_err(|e| Error::Unsupported(format!("internal error rendering a frame: {e}")))?;
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.0.max(1), size.1.max(1))
+        .ok_or_else(|| Error::Usage(format!("frame size {}x{} is too large", size.0, size.1)))?;
+    let s = tree.size();
+    let scale = (size.0 as f32 / s.width()).min(size.1 as f32 / s.height());
+    let (dx, dy) = ((size.0 as f32 - s.width() * scale) / 2.0, (size.1 as f32 - s.height() * scale) / 2.0);
+    let ts = resvg::tiny_skia::Transform::from_row(scale, 0.0, 0.0, scale, dx, dy);
+    resvg::render(&tree, ts, &mut pixmap.as_mut());
+    Ok(pixmap)
+}
+
+/// Writes `count` frames `frame-0000.png`, … into `dir` (created if missing), evenly spaced in
+/// wall time with the given easing; returns the files written.
+pub fn write_frames(
+    morph: &Morph,
+    view_box: Rect,
+    fills: (Paint, Paint),
+    dir: &Path,
+    count: usize,
+    easing: Easing,
+    size: (u32, u32),
+) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io { path: dir.to_path_buf(), source })?;
+    key_times(count)
+        .into_par_iter()
+        .enumerate()
+        .map(|(i, x)| {
+            let pixmap = render(morph, view_box, fills, easing.apply(x), size)?;
+            let path = dir.join(format!("frame-{i:04}.png"));
+            let png = pixmap
+                .encode_png()
+                .map_err(|e| Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display())))?;
+            write_atomic(&path, &png)?;
+            Ok(path)
+        })
+        .collect()
+}

@@ -1,0 +1,152 @@
+//! Vertex paths (paper step 5): where each moving vertex travels, and when.
+//!
+//! Every moving vertex of a part gets a [`VertexPath`]: a polyline from its position on C_out
+//! (u = 0) to its end on C_in (u = 1), with a timing that says how far along the polyline it is
+//! at each u. u is the part's own progress of absorption: an absorbed part runs u = t, a grown
+//! part u = 1 − t (growing is absorbing played backwards).
+
+pub mod perimeter;
+
+use crate::chains::PartKind;
+use crate::geometry::resample::{cumulative_lengths, point_at};
+use crate::geometry::Point;
+
+pub use perimeter::perimeter;
+
+/// How Perimeter paths run between a vertex's start and its end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PathShape {
+    /// Along the part's boundary, through the intersection vertex, as in the paper.
+    Boundary,
+    /// The boundary path pulled taut inside the part (the shortest path between the same
+    /// two points): no sliding along a wide base, so the core is not bitten.
+    Taut,
+    /// Per part, whichever of the two scores better on the quality measures.
+    #[default]
+    Auto,
+}
+
+/// The path of one moving vertex.
+#[derive(Clone, Debug)]
+pub struct VertexPath {
+    points: Vec<Point>,
+    cum: Vec<f64>,
+    /// Knots (u, arc length along the path), u increasing from 0 to 1; linear in between.
+    timing: Vec<(f64, f64)>,
+}
+
+impl VertexPath {
+    /// A path through `points` with the given timing knots (u, fraction of the length).
+    pub fn new(points: Vec<Point>, knots: &[(f64, f64)]) -> VertexPath {
+        let cum = cumulative_lengths(&points);
+        let len = cum[cum.len() - 1];
+        let timing = knots.iter().map(|&(u, f)| (u.clamp(0.0, 1.0), f.clamp(0.0, 1.0) * len)).collect();
+        VertexPath { points, cum, timing }
+    }
+
+    /// The polyline, start first.
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// Length of the path.
+    pub fn length(&self) -> f64 {
+        self.cum[self.cum.len() - 1]
+    }
+
+    /// Where the vertex is at progress `u` in [0, 1].
+    pub fn at(&self, u: f64) -> Point {
+        let s = interpolate(&self.timing, u);
+        point_at(&self.points, &self.cum, s)
+    }
+}
+
+fn interpolate(knots: &[(f64, f64)], u: f64) -> f64 {
+    match knots.iter().position(|&(k, _)| k >= u) {
+        None => knots.last().map_or(0.0, |k| k.1),
+        Some(0) => knots[0].1,
+        Some(i) => {
+            let (u0, s0) = knots[i - 1];
+            let (u1, s1) = knots[i];
+            if u1 - u0 <= 0.0 {
+                s1
+            } else {
+                s0 + (s1 - s0) * (u - u0) / (u1 - u0)
+            }
+        }
+    }
+}
+
+/// The moving vertices of one part, in ring order from v_I0 to v_I1 (both excluded).
+#[derive(Clone, Debug)]
+pub struct PartPaths {
+    /// Absorbed or grown.
+    pub kind: PartKind,
+    /// v_I0, fixed.
+    pub v0: Point,
+    /// v_I1, fixed.
+    pub v1: Point,
+    /// One path per moving vertex.
+    pub paths: Vec<VertexPath>,
+    /// The path shape used.
+    pub shape: PathShape,
+}
+
+impl PartPaths {
+    /// The part's stretch of the morphing ring at time `t`, from v_I0 to v_I1 inclusive.
+    pub fn section_at(&self, t: f64) -> Vec<Point> {
+        let u = match self.kind {
+            PartKind::Absorbed => t,
+            PartKind::Grown => 1.0 - t,
+        };
+        let mut out = Vec::with_capacity(self.paths.len() + 2);
+        out.push(self.v0);
+        out.extend(self.paths.iter().map(|p| p.at(u)));
+        out.push(self.v1);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn timing_holds_then_moves_then_holds() {
+        let p = VertexPath::new(
+            vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)],
+            &[(0.0, 0.0), (0.5, 0.0), (0.75, 1.0), (1.0, 1.0)],
+        );
+        assert_eq!(p.at(0.25), Point::new(0.0, 0.0));
+        assert_eq!(p.at(0.625), Point::new(5.0, 0.0));
+        assert_eq!(p.at(0.9), Point::new(10.0, 0.0));
+        assert_eq!(p.at(1.0), Point::new(10.0, 0.0));
+    }
+}
+
+/// A part's score for choosing between path shapes: crossings of the part's outline at ten
+/// instants, plus ten times the largest share of its area that leaves the part (a bite into the
+/// core, or a bulge out of A ∪ B). Lower is better.
+pub fn score(paths: &PartPaths, part: &crate::chains::Part) -> f64 {
+    use crate::geometry::polygon::crossings;
+    use i_overlay::core::overlay_rule::OverlayRule;
+    let outline = crate::distance::part_ring(part);
+    let area = crate::geometry::polygon::signed_area(&outline).abs().max(1e-12);
+    let region = vec![vec![outline]];
+    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1].iter().rev().copied().collect();
+    let mut cross = 0usize;
+    let mut worst: f64 = 0.0;
+    for s in 0..10 {
+        let u = 0.05 + 0.1 * s as f64;
+        let t = match paths.kind {
+            PartKind::Absorbed => u,
+            PartKind::Grown => 1.0 - u,
+        };
+        let mut ring = paths.section_at(t);
+        ring.extend(&back);
+        cross += crossings(std::slice::from_ref(&ring));
+        let out = crate::overlap::boolean_area(&vec![vec![ring]], &region, OverlayRule::Difference);
+        worst = worst.max(out / area);
+    }
+    cross as f64 + 10.0 * worst
+}

@@ -1,0 +1,288 @@
+//! Perimeter growing (paper §3.2).
+//!
+//! Each side of a part (the vertices nearer v_I0, and those nearer v_I1) is matched on its own:
+//! counted from the intersection vertex, the C_out vertex with the largest distance ends on the
+//! C_in vertex with the most negative one, the next on the next, and so on down. Unequal counts
+//! follow the paper: with more C_in than C_out vertices, extra vertices start on the first C_out
+//! edge so that every C_in vertex is the end of a path (svgmorph spreads them along that edge,
+//! where the paper stacks copies of the distance-1 vertex, so that t = 0 has no zero-length
+//! edge); with fewer, the surplus C_out vertices nearest the intersection vertex end on it.
+//!
+//! The path itself runs along the boundary (the paper), or is that path pulled taut inside the
+//! part ([`PathShape::Taut`]).
+//!
+//! Timing ("Time along a path" in the design notes). Uniform speed along every path makes long
+//! paths overtake short ones and collapses a side to a needle half-way, so neither shape uses it:
+//! - Boundary paths use one front per part, by arc length per side: a level λ runs from 1 at a
+//!   side's top vertex through 0 at its intersection vertex to −1 at its deepest C_in vertex;
+//!   the front f = 1 − 2u sweeps it, and each vertex sits at max(target, min(start, f)).
+//!   Both sides use fractions of their own length, so the front stays across the part even when
+//!   its inner wall is shorter than its outer wall.
+//! - Taut paths keep every vertex a common distance L = (1 − u)·L_max short of its target (a
+//!   front parallel to C_in, like a growth front); along each side a vertex never waits for a
+//!   longer one further out, so the side peels off in order.
+
+use super::{PartPaths, PathShape, VertexPath};
+use crate::chains::Part;
+use crate::distance::Split;
+use crate::geometry::geodesic::Triangulation;
+use crate::geometry::Point;
+
+/// The matched vertices of one side, counted from its intersection vertex outwards.
+struct Side {
+    /// Start positions (C_out vertices, extras first).
+    starts: Vec<Point>,
+    /// For each start, the index into the side's C_in vertices, or `None` for the intersection vertex.
+    targets: Vec<Option<usize>>,
+}
+
+/// Matches one side: `outs` and `ins` are counted from the intersection vertex `vi`; `toward` is
+/// the next C_out point after `vi`, along which extras are spread.
+fn match_side(vi: Point, toward: Point, outs: &[Point], ins: &[Point]) -> Side {
+    let (h, g) = (outs.len(), ins.len());
+    if h >= g {
+        let targets = (0..h).map(|i| (i >= h - g).then(|| i - (h - g))).collect();
+        Side { starts: outs.to_vec(), targets }
+    } else {
+        let e = g - h;
+        let mut starts: Vec<Point> = (1..=e).map(|j| vi.lerp(toward, j as f64 / (e + 1) as f64)).collect();
+        starts.extend_from_slice(outs);
+        Side { starts, targets: (0..g).map(Some).collect() }
+    }
+}
+
+/// The paper's matching for a part, as a ring of vertices with a start and a target per vertex.
+pub struct Matching {
+    /// The part's ring: v_I0, the moving vertices' starts in order, v_I1, then C_in back to v_I0.
+    pub ring: Vec<Point>,
+    /// Number of moving vertices on the v_I0 side (ring indices 1..=k0).
+    pub k0: usize,
+    /// Number of moving vertices on the v_I1 side (ring indices k0+1..=k0+k1).
+    pub k1: usize,
+    /// Target ring index of each moving vertex, in ring order.
+    pub targets: Vec<usize>,
+}
+
+impl Matching {
+    /// Builds the matching of a resampled part split into sides.
+    pub fn new(part: &Part, split: Split) -> Matching {
+        let (co, ci) = (&part.c_out, &part.c_in);
+        let (m, n) = (co.len() - 2, ci.len() - 2);
+        let (h, g) = (split.out.min(m), split.inner.min(n));
+        let (v0, v1) = (co[0], co[m + 1]);
+        let mid = v0.midpoint(v1);
+        let first = |outs: &[Point]| outs.first().copied().unwrap_or(if m == 0 { mid } else { co[1] });
+        let outs0: Vec<Point> = co[1..=h].to_vec();
+        let outs1: Vec<Point> = co[h + 1..=m].iter().rev().copied().collect();
+        let ins0: Vec<Point> = ci[1..=g].to_vec();
+        let ins1: Vec<Point> = ci[g + 1..=n].iter().rev().copied().collect();
+        let s0 = match_side(v0, first(&outs0), &outs0, &ins0);
+        let toward1 = outs1.first().copied().unwrap_or(if m == 0 { mid } else { co[m] });
+        let s1 = match_side(v1, toward1, &outs1, &ins1);
+        let (k0, k1) = (s0.starts.len(), s1.starts.len());
+        let k = k0 + k1;
+        let mut ring = vec![v0];
+        ring.extend(&s0.starts);
+        ring.extend(s1.starts.iter().rev());
+        ring.push(v1);
+        ring.extend(ci[1..=n].iter().rev());
+        let mut targets: Vec<usize> = s0.targets.iter().map(|t| t.map_or(0, |i| k + 1 + n - i)).collect();
+        targets.extend(s1.targets.iter().rev().map(|t| t.map_or(k + 1, |i| k + 2 + i)));
+        Matching { ring, k0, k1, targets }
+    }
+
+    /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
+    fn on_first_side(&self, i: usize) -> bool {
+        i <= self.k0
+    }
+
+    /// The boundary walk from moving vertex `i` to its target, through its intersection vertex.
+    fn boundary_walk(&self, i: usize) -> Vec<Point> {
+        let len = self.ring.len();
+        let target = self.targets[i - 1];
+        let mut out = vec![self.ring[i]];
+        let mut j = i;
+        while j != target {
+            j = if self.on_first_side(i) { (j + len - 1) % len } else { (j + 1) % len };
+            out.push(self.ring[j]);
+        }
+        out
+    }
+}
+
+/// Perimeter paths for one resampled part.
+pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
+    match shape {
+        PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
+        PathShape::Taut => taut_paths(part, &Matching::new(part, split)),
+        PathShape::Auto => {
+            let mm = Matching::new(part, split);
+            let b = boundary_paths(part, &mm);
+            let t = taut_paths(part, &mm);
+            if super::score(&t, part) <= super::score(&b, part) {
+                t
+            } else {
+                b
+            }
+        }
+    }
+}
+
+fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
+    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1).map(|i| mm.boundary_walk(i)).collect();
+    let paths = level_timing(mm, walks);
+    PartPaths { kind: part.kind, v0: mm.ring[0], v1: mm.ring[mm.k0 + mm.k1 + 1], paths, shape: PathShape::Boundary }
+}
+
+/// Front timing by per-side levels for boundary walks (see the module notes).
+fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
+    use crate::geometry::polygon::chain_length;
+    let k = mm.k0 + mm.k1;
+    // Arc length from a side's intersection vertex out to each start, and in to each target.
+    let out_len: Vec<f64> = (1..=k)
+        .map(|i| {
+            let w = &walks[i - 1];
+            let vi = if mm.on_first_side(i) { 0 } else { k + 1 };
+            let upto = w.iter().position(|p| *p == mm.ring[vi]).unwrap_or(0);
+            chain_length(&w[..=upto])
+        })
+        .collect();
+    let total: Vec<f64> = walks.iter().map(|w| chain_length(w)).collect();
+    let side_max = |first: bool, v: &dyn Fn(usize) -> f64| {
+        (1..=k).filter(|&i| mm.on_first_side(i) == first).map(v).fold(0.0f64, f64::max)
+    };
+    let lo = [side_max(true, &|i| out_len[i - 1]), side_max(false, &|i| out_len[i - 1])];
+    let li = [side_max(true, &|i| total[i - 1] - out_len[i - 1]), side_max(false, &|i| total[i - 1] - out_len[i - 1])];
+    walks
+        .into_iter()
+        .enumerate()
+        .map(|(idx, w)| {
+            let s = if mm.on_first_side(idx + 1) { 0 } else { 1 };
+            let len = total[idx];
+            let a = if lo[s] > 0.0 { out_len[idx] / lo[s] } else { 0.0 };
+            let b = if li[s] > 0.0 { (len - out_len[idx]) / li[s] } else { 0.0 };
+            let at_vi = if len > 0.0 { out_len[idx] / len } else { 1.0 };
+            let knots = [(0.0, 0.0), ((1.0 - a) / 2.0, 0.0), (0.5, at_vi), ((1.0 + b) / 2.0, 1.0), (1.0, 1.0)];
+            VertexPath::new(w, &knots)
+        })
+        .collect()
+}
+
+fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
+    let k = mm.k0 + mm.k1;
+    let tri = Triangulation::new(&mm.ring);
+    let walks: Vec<Vec<Point>> = (1..=k)
+        .map(|i| {
+            tri.as_ref()
+                .and_then(|t| t.shortest_path(i, mm.targets[i - 1]))
+                .unwrap_or_else(|| mm.boundary_walk(i))
+        })
+        .collect();
+    let lens: Vec<f64> = walks.iter().map(|w| crate::geometry::polygon::chain_length(w)).collect();
+    // Running maximum outwards from each intersection vertex.
+    let mut lam = lens.clone();
+    for i in 1..mm.k0 {
+        lam[i] = lam[i].max(lam[i - 1]);
+    }
+    for i in (mm.k0..k.saturating_sub(1)).rev() {
+        lam[i] = lam[i].max(lam[i + 1]);
+    }
+    let lmax = lam.iter().copied().fold(0.0f64, f64::max);
+    let paths = walks
+        .into_iter()
+        .enumerate()
+        .map(|(i, w)| {
+            let (u0, u1) = if lmax > 0.0 {
+                (1.0 - lam[i] / lmax, 1.0 - (lam[i] - lens[i]) / lmax)
+            } else {
+                (0.0, 1.0)
+            };
+            VertexPath::new(w, &[(0.0, 0.0), (u0, 0.0), (u1, 1.0), (1.0, 1.0)])
+        })
+        .collect();
+    PartPaths { kind: part.kind, v0: mm.ring[0], v1: mm.ring[k + 1], paths, shape: PathShape::Taut }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chains::PartKind;
+
+    /// A rectangle part standing on the x axis: C_in along the base, C_out up, over and down.
+    fn part(n_out_side: usize, n_in: usize) -> Part {
+        let h = n_out_side as f64;
+        let mut c_out = vec![Point::new(0.0, 0.0)];
+        for k in 1..=n_out_side {
+            c_out.push(Point::new(0.0, h * k as f64 / n_out_side as f64));
+        }
+        for k in (1..=n_out_side).rev() {
+            c_out.push(Point::new(4.0, h * k as f64 / n_out_side as f64));
+        }
+        c_out.push(Point::new(4.0, 0.0));
+        let c_in = (0..=n_in + 1).map(|j| Point::new(4.0 * j as f64 / (n_in + 1) as f64, 0.0)).collect();
+        Part { kind: PartKind::Absorbed, c_out, c_in }
+    }
+
+    fn ends(p: &PartPaths) -> Vec<Point> {
+        p.section_at(1.0)
+    }
+
+    fn starts(p: &PartPaths) -> Vec<Point> {
+        p.section_at(0.0)
+    }
+
+    fn check(part: &Part) {
+        let split = crate::distance::split_by_count(part);
+        for shape in [PathShape::Boundary, PathShape::Taut] {
+            let p = perimeter(part, split, shape);
+            // t = 0 traces C_out (extras lie on its first edges), t = 1 traces C_in.
+            let s = starts(&p);
+            for q in &part.c_out {
+                assert!(s.contains(q), "{shape:?}: start misses {q:?}");
+            }
+            let e = ends(&p);
+            let mut dedup = e.clone();
+            dedup.dedup();
+            assert_eq!(dedup, part.c_in, "{shape:?}");
+        }
+    }
+
+    #[test]
+    fn equal_counts_map_vertex_k_to_vertex_k() {
+        let part = part(2, 4);
+        assert_eq!(part.c_out.len() - 2, part.c_in.len() - 2);
+        let m = Matching::new(&part, crate::distance::split_by_count(&part));
+        // The vertex nearest v_I0 on C_out ends on the C_in vertex nearest v_I0.
+        assert_eq!(m.ring[m.targets[0]], part.c_in[1]);
+        assert_eq!(m.ring[m.targets[3]], part.c_in[4]);
+        check(&part);
+    }
+
+    #[test]
+    fn more_c_in_vertices_are_all_reached() {
+        let part = part(1, 7);
+        let m = Matching::new(&part, crate::distance::split_by_count(&part));
+        assert_eq!(m.targets.len(), 7);
+        check(&part);
+    }
+
+    #[test]
+    fn fewer_c_in_vertices_leave_the_surplus_at_the_intersection() {
+        let part = part(4, 2);
+        let m = Matching::new(&part, crate::distance::split_by_count(&part));
+        assert_eq!(m.targets.len(), 8);
+        // Three of each side's four end on the intersection vertex; the top one on C_in.
+        assert_eq!(m.targets.iter().filter(|&&t| t == 0).count(), 3);
+        assert_eq!(m.ring[m.targets[3]], part.c_in[1]);
+        check(&part);
+    }
+
+    #[test]
+    fn taut_paths_cross_a_wide_part_straight() {
+        let part = part(2, 4);
+        let p = perimeter(&part, crate::distance::split_by_count(&part), PathShape::Taut);
+        for path in &p.paths {
+            assert_eq!(path.points().len(), 2, "{:?}", path.points());
+        }
+    }
+}
