@@ -43,21 +43,38 @@ pub fn split_by_count(part: &Part) -> Split {
     Split { out: m.div_ceil(2), inner: n.div_ceil(2) }
 }
 
-/// Splits by geodesic distance to v_I0 and v_I1 inside the part; by count if the part
-/// cannot be triangulated.
+/// Splits each chain at its vertex deepest inside the part: C_out at the vertex farthest from
+/// C_in (the tip, the paper's d_max), C_in at the vertex farthest from C_out (the paper's d_min),
+/// with distances measured inside the part (geodesic, along a triangulation). The split vertex
+/// belongs to the v_I0 side; a plateau of equal depth is split in its middle. Falls back to
+/// [`split_by_count`] if the part cannot be triangulated.
 pub fn split_by_geodesic(part: &Part) -> Split {
     let ring = part_ring(part);
     let Some(tri) = Triangulation::new(&ring) else {
         return split_by_count(part);
     };
-    let i1 = part.c_out.len() - 1;
-    let (g0, g1) = (tri.edge_distances(0), tri.edge_distances(i1));
     let m = part.c_out.len() - 2;
     let n = part.c_in.len() - 2;
-    let out = (1..=m).take_while(|&k| g0[k] <= g1[k]).count();
+    let i1 = m + 1;
+    let out_ids: Vec<usize> = (0..=i1).collect();
+    let mut in_ids: Vec<usize> = (i1 + 1..ring.len()).collect();
+    in_ids.extend([0, i1]);
+    let (d_in, d_out) = (tri.edge_distances_from(&in_ids), tri.edge_distances_from(&out_ids));
     // C_in vertex j (1..=n) sits at ring index i1 + (n + 1 - j).
-    let inner = (1..=n).take_while(|&j| g0[i1 + n + 1 - j] <= g1[i1 + n + 1 - j]).count();
+    let out = deepest(&(1..=m).map(|k| d_in[k]).collect::<Vec<_>>());
+    let inner = deepest(&(1..=n).map(|j| d_out[i1 + n + 1 - j]).collect::<Vec<_>>());
     Split { out, inner }
+}
+
+/// 1-based position of the largest value, the middle of the first plateau of it; 0 if empty.
+fn deepest(v: &[f64]) -> usize {
+    let Some(max) = v.iter().copied().reduce(f64::max) else {
+        return 0;
+    };
+    let tol = 1e-6 * max.abs().max(1e-12);
+    let first = v.iter().position(|&x| x >= max - tol).unwrap_or(0);
+    let run = v[first..].iter().take_while(|&&x| x >= max - tol).count();
+    first + (run - 1) / 2 + 1
 }
 
 #[cfg(test)]
@@ -92,8 +109,8 @@ mod tests {
     }
 
     #[test]
-    fn lopsided_part_splits_where_the_walk_inside_is_even() {
-        // The same base with a long left wall: the far end of the top is now nearer v_I1.
+    fn lopsided_part_splits_at_its_tip() {
+        // The same base with a tall left wall: the tip is the top-right corner region.
         let p = |x: f64, y: f64| Point::new(x, y);
         let part = Part {
             kind: PartKind::Grown,
@@ -101,6 +118,7 @@ mod tests {
             c_in: vec![p(0.0, 0.0), p(4.0, 0.0)],
         };
         assert_eq!(split_by_count(&part).out, 3);
+        // (0,9), (2,9) and (4,9) are all 9 from the base: the middle one, (2,9), is the tip.
         assert_eq!(split_by_geodesic(&part).out, 4);
     }
 }

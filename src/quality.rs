@@ -42,52 +42,76 @@ fn area_with(m: &Region, r: &Region, rule: OverlayRule) -> f64 {
     }
 }
 
-/// Measures a morph at `frames` evenly spaced instants of morph time.
-pub fn measure(morph: &Morph, frames: usize) -> Measures {
+/// The measures of one keyframe.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Morph time.
+    pub t: f64,
+    /// Vertices per ring.
+    pub ring_lengths: Vec<usize>,
+    /// Pairs of edges that cross.
+    pub crossings: usize,
+    /// area(M ∩ C) / area(C) (1 without a core).
+    pub core_coverage: f64,
+    /// area(M − (A ∪ B)) / area(A ∪ B).
+    pub outside: f64,
+    /// area(M ∩ P) / area(P) (0 without absorbed parts).
+    pub absorbed_left: f64,
+    /// area(M ∩ Q) / area(Q) (0 without grown parts).
+    pub grown_so_far: f64,
+    /// area(M xor A) / area(A) at t = 0, area(M xor B) / area(B) at t = 1, else 0.
+    pub end_error: f64,
+}
+
+/// Measures every one of `frames` evenly spaced instants of morph time.
+pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
     let frames = frames.max(2);
     let c = &morph.overlap.core;
     let (p, q) = (&morph.overlap.absorbed, &morph.overlap.grown);
     let union = boolean(&morph.a, &morph.b, OverlayRule::Union);
     let (ac, ap, aq, au) = (region_area(c), region_area(p), region_area(q), region_area(&union));
-    let mut m = Measures {
-        frames,
+    (0..frames)
+        .map(|i| {
+            let t = i as f64 / (frames - 1) as f64;
+            let rings = morph.rings_at(t);
+            let mr = as_region(&rings);
+            let end_error = if i == 0 {
+                area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a)
+            } else if i == frames - 1 {
+                area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b)
+            } else {
+                0.0
+            };
+            Frame {
+                t,
+                ring_lengths: rings.iter().map(|r| r.len()).collect(),
+                crossings: crossings(&rings),
+                core_coverage: if ac > 0.0 { area_with(&mr, c, OverlayRule::Intersect) / ac } else { 1.0 },
+                outside: area_with(&mr, &union, OverlayRule::Difference) / au,
+                absorbed_left: if ap > 0.0 { area_with(&mr, p, OverlayRule::Intersect) / ap } else { 0.0 },
+                grown_so_far: if aq > 0.0 { area_with(&mr, q, OverlayRule::Intersect) / aq } else { 0.0 },
+                end_error: end_error.max(0.0),
+            }
+        })
+        .collect()
+}
+
+/// Measures a morph at `frames` evenly spaced instants of morph time.
+pub fn measure(morph: &Morph, n: usize) -> Measures {
+    let fs = frames(morph, n);
+    let last = fs.len() - 1;
+    Measures {
+        frames: fs.len(),
         vertices: morph.vertex_count(),
-        constant_structure: true,
-        start_error: 0.0,
-        end_error: 0.0,
-        self_intersecting: 0,
-        min_core_coverage: 1.0,
-        max_outside: 0.0,
-        max_regression: 0.0,
-    };
-    let lens: Vec<usize> = morph.rings_at(0.0).iter().map(|r| r.len()).collect();
-    let mut last: Option<(f64, f64)> = None;
-    for i in 0..frames {
-        let t = i as f64 / (frames - 1) as f64;
-        let rings = morph.rings_at(t);
-        if rings.iter().map(|r| r.len()).collect::<Vec<_>>() != lens {
-            m.constant_structure = false;
-        }
-        if crossings(&rings) > 0 {
-            m.self_intersecting += 1;
-        }
-        let mr = as_region(&rings);
-        if i == 0 {
-            m.start_error = area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a);
-        }
-        if i == frames - 1 {
-            m.end_error = area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b);
-        }
-        if ac > 0.0 {
-            m.min_core_coverage = m.min_core_coverage.min(area_with(&mr, c, OverlayRule::Intersect) / ac);
-        }
-        m.max_outside = m.max_outside.max(area_with(&mr, &union, OverlayRule::Difference) / au);
-        let in_p = if ap > 0.0 { area_with(&mr, p, OverlayRule::Intersect) / ap } else { 0.0 };
-        let in_q = if aq > 0.0 { area_with(&mr, q, OverlayRule::Intersect) / aq } else { 0.0 };
-        if let Some((lp, lq)) = last {
-            m.max_regression = m.max_regression.max(in_p - lp).max(lq - in_q);
-        }
-        last = Some((in_p, in_q));
+        constant_structure: fs.iter().all(|f| f.ring_lengths == fs[0].ring_lengths),
+        start_error: fs[0].end_error,
+        end_error: fs[last].end_error,
+        self_intersecting: fs.iter().filter(|f| f.crossings > 0).count(),
+        min_core_coverage: fs.iter().map(|f| f.core_coverage).fold(1.0, f64::min),
+        max_outside: fs.iter().map(|f| f.outside).fold(0.0, f64::max),
+        max_regression: fs
+            .windows(2)
+            .map(|w| (w[1].absorbed_left - w[0].absorbed_left).max(w[0].grown_so_far - w[1].grown_so_far))
+            .fold(0.0, f64::max),
     }
-    m
 }

@@ -155,6 +155,11 @@ impl Triangulation {
     /// Distances from vertex `src` to every vertex along triangulation edges (Dijkstra): an
     /// upper bound of the geodesic distance, close to it on fine triangulations.
     pub fn edge_distances(&self, src: usize) -> Vec<f64> {
+        self.edge_distances_from(&[src])
+    }
+
+    /// Like [`Self::edge_distances`], from the nearest of several sources.
+    pub fn edge_distances_from(&self, sources: &[usize]) -> Vec<f64> {
         let n = self.pts.len();
         let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
         for t in &self.tris {
@@ -174,8 +179,10 @@ impl Triangulation {
         }
         let mut dist = vec![f64::INFINITY; n];
         let mut heap = BinaryHeap::new();
-        dist[src] = 0.0;
-        heap.push(Node(0.0, src));
+        for &src in sources {
+            dist[src] = 0.0;
+            heap.push(Node(0.0, src));
+        }
         while let Some(Node(d, v)) = heap.pop() {
             if d > dist[v] {
                 continue;

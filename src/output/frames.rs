@@ -51,3 +51,24 @@ pub fn write_frames(
         })
         .collect()
 }
+
+/// Renders the morph at the given morph times side by side, `cell` pixels square each, on a
+/// white background: a filmstrip to look at.
+pub fn filmstrip(morph: &Morph, view_box: Rect, fills: (Paint, Paint), times: &[f64], cell: u32) -> Result<resvg::tiny_skia::Pixmap> {
+    let w = cell * times.len() as u32;
+    let mut strip = resvg::tiny_skia::Pixmap::new(w.max(1), cell.max(1))
+        .ok_or_else(|| Error::Usage("filmstrip too large".into()))?;
+    strip.fill(resvg::tiny_skia::Color::WHITE);
+    for (i, &t) in times.iter().enumerate() {
+        let frame = render(morph, view_box, fills, t, (cell, cell))?;
+        strip.draw_pixmap(
+            (i as u32 * cell) as i32,
+            0,
+            frame.as_ref(),
+            &resvg::tiny_skia::PixmapPaint::default(),
+            resvg::tiny_skia::Transform::identity(),
+            None,
+        );
+    }
+    Ok(strip)
+}

@@ -62,17 +62,14 @@ impl VertexPath {
 }
 
 fn interpolate(knots: &[(f64, f64)], u: f64) -> f64 {
-    match knots.iter().position(|&(k, _)| k >= u) {
+    // The first knot strictly after u; ties resolve to the furthest knot at u.
+    match knots.iter().position(|&(k, _)| k > u) {
         None => knots.last().map_or(0.0, |k| k.1),
         Some(0) => knots[0].1,
         Some(i) => {
             let (u0, s0) = knots[i - 1];
             let (u1, s1) = knots[i];
-            if u1 - u0 <= 0.0 {
-                s1
-            } else {
-                s0 + (s1 - s0) * (u - u0) / (u1 - u0)
-            }
+            s0 + (s1 - s0) * (u - u0) / (u1 - u0)
         }
     }
 }

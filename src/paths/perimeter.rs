@@ -98,15 +98,7 @@ impl Matching {
 
     /// The boundary walk from moving vertex `i` to its target, through its intersection vertex.
     fn boundary_walk(&self, i: usize) -> Vec<Point> {
-        let len = self.ring.len();
-        let target = self.targets[i - 1];
-        let mut out = vec![self.ring[i]];
-        let mut j = i;
-        while j != target {
-            j = if self.on_first_side(i) { (j + len - 1) % len } else { (j + 1) % len };
-            out.push(self.ring[j]);
-        }
-        out
+        walk_indices(self, i).into_iter().map(|j| self.ring[j]).collect()
     }
 }
 
@@ -129,42 +121,79 @@ pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
 }
 
 fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
-    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1).map(|i| mm.boundary_walk(i)).collect();
+    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1).map(|i| walk_indices(mm, i).into_iter().map(|j| mm.ring[j]).collect()).collect();
     let paths = level_timing(mm, walks);
     PartPaths { kind: part.kind, v0: mm.ring[0], v1: mm.ring[mm.k0 + mm.k1 + 1], paths, shape: PathShape::Boundary }
 }
 
-/// Front timing by per-side levels for boundary walks (see the module notes).
-fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
-    use crate::geometry::polygon::chain_length;
+/// Ring indices of the boundary walk from moving vertex `i` to its target.
+fn walk_indices(mm: &Matching, i: usize) -> Vec<usize> {
+    let len = mm.ring.len();
+    let target = mm.targets[i - 1];
+    let mut out = vec![i];
+    let mut j = i;
+    while j != target {
+        j = if mm.on_first_side(i) { (j + len - 1) % len } else { (j + 1) % len };
+        out.push(j);
+    }
+    out
+}
+
+/// The level of every ring vertex: on C_out its distance inside the part to C_in, on C_in minus
+/// its distance to C_out (geodesic, along a triangulation). Where the paper counts edges to the
+/// nearer intersection vertex, this measures how deep inside the part a vertex lies, so that
+/// both walls of a curled arm or of a channel keep level with each other, whatever their
+/// lengths. By ring arc length from the nearer intersection vertex if the part cannot be
+/// triangulated.
+fn levels(mm: &Matching) -> Vec<f64> {
     let k = mm.k0 + mm.k1;
-    // Arc length from a side's intersection vertex out to each start, and in to each target.
-    let out_len: Vec<f64> = (1..=k)
+    let len = mm.ring.len();
+    let c_out: Vec<usize> = (0..=k + 1).collect();
+    let mut c_in: Vec<usize> = (k + 2..len).collect();
+    c_in.extend([0, k + 1]);
+    if let Some(tri) = Triangulation::new(&mm.ring) {
+        let (d_in, d_out) = (tri.edge_distances_from(&c_in), tri.edge_distances_from(&c_out));
+        return (0..len).map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] }).collect();
+    }
+    let cum = crate::geometry::resample::cumulative_lengths(&mm.ring);
+    let total = crate::geometry::polygon::ring_length(&mm.ring);
+    let (s0, s1) = (0.0, cum[k + 1]);
+    (0..len)
         .map(|i| {
-            let w = &walks[i - 1];
-            let vi = if mm.on_first_side(i) { 0 } else { k + 1 };
-            let upto = w.iter().position(|p| *p == mm.ring[vi]).unwrap_or(0);
-            chain_length(&w[..=upto])
+            let d = |a: f64| (cum[i] - a).abs().min(total - (cum[i] - a).abs());
+            let v = d(s0).min(d(s1));
+            if i <= k + 1 { v } else { -v }
         })
-        .collect();
-    let total: Vec<f64> = walks.iter().map(|w| chain_length(w)).collect();
-    let side_max = |first: bool, v: &dyn Fn(usize) -> f64| {
-        (1..=k).filter(|&i| mm.on_first_side(i) == first).map(v).fold(0.0f64, f64::max)
-    };
-    let lo = [side_max(true, &|i| out_len[i - 1]), side_max(false, &|i| out_len[i - 1])];
-    let li = [side_max(true, &|i| total[i - 1] - out_len[i - 1]), side_max(false, &|i| total[i - 1] - out_len[i - 1])];
+        .collect()
+}
+
+/// One front per part over the levels: f sweeps from the highest C_out level down to the
+/// deepest C_in level at constant speed, and each vertex sits on its walk where the walk's level
+/// (made non-increasing) first reaches f, never before its start nor past its target.
+fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
+    let k = mm.k0 + mm.k1;
+    let lvl = levels(mm);
+    let top = lvl.iter().copied().fold(0.0f64, f64::max);
+    let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
+    let span = (top - bottom).max(1e-12);
     walks
         .into_iter()
         .enumerate()
         .map(|(idx, w)| {
-            let s = if mm.on_first_side(idx + 1) { 0 } else { 1 };
-            let len = total[idx];
-            let a = if lo[s] > 0.0 { out_len[idx] / lo[s] } else { 0.0 };
-            let b = if li[s] > 0.0 { (len - out_len[idx]) / li[s] } else { 0.0 };
-            let at_vi = if len > 0.0 { out_len[idx] / len } else { 1.0 };
-            let knots = [(0.0, 0.0), ((1.0 - a) / 2.0, 0.0), (0.5, at_vi), ((1.0 + b) / 2.0, 1.0), (1.0, 1.0)];
+            let ids = walk_indices(mm, idx + 1);
+            debug_assert_eq!(ids.len(), w.len());
+            let cum = crate::geometry::resample::cumulative_lengths(&w);
+            let len = cum[cum.len() - 1].max(1e-300);
+            let mut env = f64::INFINITY;
+            let mut knots = vec![(0.0, 0.0)];
+            for (j, &ri) in ids.iter().enumerate() {
+                env = env.min(lvl[ri]);
+                knots.push(((top - env) / span, cum[j] / len));
+            }
+            knots.push((1.0, 1.0));
             VertexPath::new(w, &knots)
         })
+        .take(k)
         .collect()
 }
 
