@@ -27,14 +27,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let a = input::load(pair[0].as_ref())?;
             let mut b = input::load(pair[1].as_ref())?;
             let vb = input::place(&a, &mut b);
-            let m = Morph::new(&a.region, &b.region, &Options { shape, ..Options::default() })?;
+            let m = Morph::new(
+                &a.region,
+                &b.region,
+                &Options {
+                    shape,
+                    ..Options::default()
+                },
+            )?;
             Ok(filmstrip(&m, vb, (a.fill, b.fill), &times, cell)?)
         })
         .collect::<Result<_, _>>()?;
     let w = cell * times.len() as u32;
     let mut out = resvg::tiny_skia::Pixmap::new(w, cell * rows.len() as u32).ok_or("too large")?;
     for (i, r) in rows.iter().enumerate() {
-        out.draw_pixmap(0, (i as u32 * cell) as i32, r.as_ref(), &Default::default(), Default::default(), None);
+        out.draw_pixmap(
+            0,
+            (i as u32 * cell) as i32,
+            r.as_ref(),
+            &Default::default(),
+            Default::default(),
+            None,
+        );
     }
     out.save_png(&args[0])?;
     Ok(())

@@ -16,12 +16,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         _ => PathShape::Auto,
     };
     input::place(&a, &mut b);
-    let m = Morph::new(&a.region, &b.region, &Options { shape, ..Options::default() })?;
-    println!("{:>6} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8}", "t", "cross", "core", "outside", "P left", "Q grown", "end_err");
+    let m = Morph::new(
+        &a.region,
+        &b.region,
+        &Options {
+            shape,
+            ..Options::default()
+        },
+    )?;
+    println!(
+        "{:>6} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8}",
+        "t", "cross", "core", "outside", "P left", "Q grown", "end_err"
+    );
     for f in svgmorph::quality::frames(&m, n) {
         println!(
             "{:>6.3} {:>6} {:>8.4} {:>8.5} {:>8.4} {:>8.4} {:>8.5}",
-            f.t, f.crossings, f.core_coverage, f.outside, f.absorbed_left, f.grown_so_far, f.end_error
+            f.t,
+            f.crossings,
+            f.core_coverage,
+            f.outside,
+            f.absorbed_left,
+            f.grown_so_far,
+            f.end_error
         );
     }
     Ok(())

@@ -18,10 +18,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         vb.x0, vb.y0, vb.width(), vb.height(), vb.x0, vb.y0, vb.width(), vb.height()
     );
     let line = |pts: &[kurbo::Point], c: &str| {
-        let d: Vec<String> = pts.iter().map(|p| format!("{:.2},{:.2}", p.x, p.y)).collect();
-        format!("<polyline points=\"{}\" fill=\"none\" stroke=\"{c}\" stroke-width=\"{w}\"/>", d.join(" "))
+        let d: Vec<String> = pts
+            .iter()
+            .map(|p| format!("{:.2},{:.2}", p.x, p.y))
+            .collect();
+        format!(
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{c}\" stroke-width=\"{w}\"/>",
+            d.join(" ")
+        )
     };
-    let dot = |p: kurbo::Point, c: &str, r: f64| format!("<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"{}\" fill=\"{c}\"/>", p.x, p.y, r * w);
+    let dot = |p: kurbo::Point, c: &str, r: f64| {
+        format!(
+            "<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"{}\" fill=\"{c}\"/>",
+            p.x,
+            p.y,
+            r * w
+        )
+    };
     for p in &m.layout.parts {
         let sp = distance::split_by_geodesic(p);
         s += &line(&p.c_out, "red");

@@ -9,11 +9,18 @@ use svgmorph::{input, Morph, Options, PathShape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let corpus = args.iter().find(|a| !a.starts_with("--") && !["boundary", "taut", "auto"].contains(&a.as_str()))
+    let corpus = args
+        .iter()
+        .find(|a| !a.starts_with("--") && !["boundary", "taut", "auto"].contains(&a.as_str()))
         .cloned()
         .unwrap_or_else(|| "../shared/corpus".into());
     let all = args.iter().any(|a| a == "--all");
-    let shape = match args.iter().position(|a| a == "--paths").and_then(|i| args.get(i + 1)).map(String::as_str) {
+    let shape = match args
+        .iter()
+        .position(|a| a == "--paths")
+        .and_then(|i| args.get(i + 1))
+        .map(String::as_str)
+    {
         Some("boundary") => PathShape::Boundary,
         Some("taut") => PathShape::Taut,
         _ => PathShape::Auto,
@@ -35,16 +42,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let da = input::load(format!("{corpus}/{a}").as_ref())?;
             let mut db = input::load(format!("{corpus}/{b}").as_ref())?;
             input::place(&da, &mut db);
-            let m = Morph::new(&da.region, &db.region, &Options { shape, ..Options::default() })?;
+            let m = Morph::new(
+                &da.region,
+                &db.region,
+                &Options {
+                    shape,
+                    ..Options::default()
+                },
+            )?;
             Ok(measure(&m, 30))
         })();
         match result {
             Ok(m) => println!(
                 "{:<44} {:>10} {:>5} {:>9.5} {:>9.5} {:>3}/{:<2} {:>7.4} {:>8.5} {:>8.5}",
-                name, p["category"].as_str().unwrap_or(""), m.vertices, m.start_error, m.end_error,
-                m.self_intersecting, m.frames, m.min_core_coverage, m.max_outside, m.max_regression
+                name,
+                p["category"].as_str().unwrap_or(""),
+                m.vertices,
+                m.start_error,
+                m.end_error,
+                m.self_intersecting,
+                m.frames,
+                m.min_core_coverage,
+                m.max_outside,
+                m.max_regression
             ),
-            Err(e) => println!("{:<44} {:>10} error: {e}", name, p["category"].as_str().unwrap_or("")),
+            Err(e) => println!(
+                "{:<44} {:>10} error: {e}",
+                name,
+                p["category"].as_str().unwrap_or("")
+            ),
         }
     }
     Ok(())

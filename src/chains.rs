@@ -88,7 +88,9 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         )));
     }
     if ov.core[0].len() > 1 || ov.absorbed.iter().chain(&ov.grown).any(|s| s.len() > 1) {
-        return Err(Error::Unsupported("shapes with holes are not supported yet".into()));
+        return Err(Error::Unsupported(
+            "shapes with holes are not supported yet".into(),
+        ));
     }
     let core = &ov.core[0][0];
     let rings: Vec<(PartKind, &Ring)> = ov
@@ -104,8 +106,9 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         }
     }
     let n = core.len();
-    let label: Vec<Option<usize>> =
-        (0..n).map(|i| owner.get(&edge_key(core[i], core[(i + 1) % n])).copied()).collect();
+    let label: Vec<Option<usize>> = (0..n)
+        .map(|i| owner.get(&edge_key(core[i], core[(i + 1) % n])).copied())
+        .collect();
     let runs = split_runs(core, &label)?;
     let mut parts = Vec::with_capacity(rings.len());
     let mut runs_of = vec![0usize; rings.len()];
@@ -118,9 +121,14 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         let what = if runs_of[i] == 0 {
             "a part does not touch the overlap (an island)".to_string()
         } else {
-            format!("a part touches the overlap along {} separate stretches", runs_of[i])
+            format!(
+                "a part touches the overlap along {} separate stretches",
+                runs_of[i]
+            )
         };
-        return Err(Error::Unsupported(format!("{what}; this version needs each part attached once")));
+        return Err(Error::Unsupported(format!(
+            "{what}; this version needs each part attached once"
+        )));
     }
     // Renumber parts in the order their runs appear, so that part i is the i-th part run.
     let mut runs = runs;
@@ -128,7 +136,11 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         if let Border::Part(i) = r.border {
             let (kind, ring) = rings[i];
             let c_out = outer_chain(ring, &r.chain, &owner_set(core))?;
-            parts.push(Part { kind, c_out, c_in: r.chain.clone() });
+            parts.push(Part {
+                kind,
+                c_out,
+                c_in: r.chain.clone(),
+            });
             r.border = Border::Part(parts.len() - 1);
         }
     }
@@ -136,7 +148,9 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
 }
 
 fn owner_set(core: &Ring) -> std::collections::HashSet<(Key, Key)> {
-    (0..core.len()).map(|i| edge_key(core[i], core[(i + 1) % core.len()])).collect()
+    (0..core.len())
+        .map(|i| edge_key(core[i], core[(i + 1) % core.len()]))
+        .collect()
 }
 
 /// Cuts the core ring into maximal runs of edges with the same label.
@@ -148,7 +162,10 @@ fn split_runs(core: &Ring, label: &[Option<usize>]) -> Result<Vec<Run>> {
             None => {
                 let mut chain = core.clone();
                 chain.push(core[0]);
-                Ok(vec![Run { border: Border::Shared, chain }])
+                Ok(vec![Run {
+                    border: Border::Shared,
+                    chain,
+                }])
             }
             Some(_) => Err(Error::NoCrossing(
                 "one shape lies inside the other without their outlines crossing".into(),
@@ -162,7 +179,10 @@ fn split_runs(core: &Ring, label: &[Option<usize>]) -> Result<Vec<Run>> {
         chain.push(core[(i + 1) % n]);
         let next = (i + 1) % n;
         if k == n - 1 || label[next] != label[i] {
-            runs.push(Run { border: border(label[i]), chain: std::mem::take(&mut chain) });
+            runs.push(Run {
+                border: border(label[i]),
+                chain: std::mem::take(&mut chain),
+            });
             chain.push(core[next]);
         }
     }
@@ -177,10 +197,21 @@ fn outer_chain(
 ) -> Result<Vec<Point>> {
     let n = ring.len();
     let (v0, v1) = (c_in[0], c_in[c_in.len() - 1]);
-    let bad = || Error::Unsupported("a part's outline could not be cut at its intersection vertices".into());
-    let i0 = ring.iter().position(|&p| key(p) == key(v0)).ok_or_else(bad)?;
+    let bad = || {
+        Error::Unsupported("a part's outline could not be cut at its intersection vertices".into())
+    };
+    let i0 = ring
+        .iter()
+        .position(|&p| key(p) == key(v0))
+        .ok_or_else(bad)?;
     let fwd_is_core = core_edges.contains(&edge_key(ring[i0], ring[(i0 + 1) % n]));
-    let step = |i: usize| if fwd_is_core { (i + n - 1) % n } else { (i + 1) % n };
+    let step = |i: usize| {
+        if fwd_is_core {
+            (i + n - 1) % n
+        } else {
+            (i + 1) % n
+        }
+    };
     let mut out = vec![ring[i0]];
     let mut i = i0;
     for _ in 0..n {

@@ -40,7 +40,10 @@ pub fn part_ring(part: &Part) -> Vec<Point> {
 pub fn split_by_count(part: &Part) -> Split {
     let m = part.c_out.len() - 2;
     let n = part.c_in.len() - 2;
-    Split { out: m.div_ceil(2), inner: n.div_ceil(2) }
+    Split {
+        out: m.div_ceil(2),
+        inner: n.div_ceil(2),
+    }
 }
 
 /// Splits each chain at its vertex deepest inside the part: C_out at the vertex farthest from
@@ -59,7 +62,10 @@ pub fn split_by_geodesic(part: &Part) -> Split {
     let out_ids: Vec<usize> = (0..=i1).collect();
     let mut in_ids: Vec<usize> = (i1 + 1..ring.len()).collect();
     in_ids.extend([0, i1]);
-    let (d_in, d_out) = (tri.edge_distances_from(&in_ids), tri.edge_distances_from(&out_ids));
+    let (d_in, d_out) = (
+        tri.edge_distances_from(&in_ids),
+        tri.edge_distances_from(&out_ids),
+    );
     // C_in vertex j (1..=n) sits at ring index i1 + (n + 1 - j).
     let out = deepest(&(1..=m).map(|k| d_in[k]).collect::<Vec<_>>());
     let inner = deepest(&(1..=n).map(|j| d_out[i1 + n + 1 - j]).collect::<Vec<_>>());
@@ -87,8 +93,22 @@ mod tests {
         let p = |x: f64, y: f64| Point::new(x, y);
         Part {
             kind: PartKind::Grown,
-            c_out: vec![p(0.0, 0.0), p(0.0, 2.0), p(0.0, 4.0), p(2.0, 6.0), p(4.0, 4.0), p(4.0, 2.0), p(4.0, 0.0)],
-            c_in: vec![p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0), p(3.0, 0.0), p(4.0, 0.0)],
+            c_out: vec![
+                p(0.0, 0.0),
+                p(0.0, 2.0),
+                p(0.0, 4.0),
+                p(2.0, 6.0),
+                p(4.0, 4.0),
+                p(4.0, 2.0),
+                p(4.0, 0.0),
+            ],
+            c_in: vec![
+                p(0.0, 0.0),
+                p(1.0, 0.0),
+                p(2.0, 0.0),
+                p(3.0, 0.0),
+                p(4.0, 0.0),
+            ],
         }
     }
 
@@ -114,7 +134,15 @@ mod tests {
         let p = |x: f64, y: f64| Point::new(x, y);
         let part = Part {
             kind: PartKind::Grown,
-            c_out: vec![p(0.0, 0.0), p(0.0, 3.0), p(0.0, 6.0), p(0.0, 9.0), p(2.0, 9.0), p(4.0, 9.0), p(4.0, 0.0)],
+            c_out: vec![
+                p(0.0, 0.0),
+                p(0.0, 3.0),
+                p(0.0, 6.0),
+                p(0.0, 9.0),
+                p(2.0, 9.0),
+                p(4.0, 9.0),
+                p(4.0, 0.0),
+            ],
             c_in: vec![p(0.0, 0.0), p(4.0, 0.0)],
         };
         assert_eq!(split_by_count(&part).out, 3);

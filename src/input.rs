@@ -29,7 +29,10 @@ pub struct Paint {
 
 impl Default for Paint {
     fn default() -> Self {
-        Paint { rgb: [0, 0, 0], opacity: 1.0 }
+        Paint {
+            rgb: [0, 0, 0],
+            opacity: 1.0,
+        }
     }
 }
 
@@ -50,10 +53,17 @@ pub struct Document {
 
 /// Reads and parses one SVG file.
 pub fn load(path: &Path) -> Result<Document> {
-    let io = |source| Error::Io { path: path.to_path_buf(), source };
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
     let size = std::fs::metadata(path).map_err(io)?.len();
     if size > MAX_FILE_SIZE {
-        return Err(Error::TooLarge { path: path.to_path_buf(), size, limit: MAX_FILE_SIZE });
+        return Err(Error::TooLarge {
+            path: path.to_path_buf(),
+            size,
+            limit: MAX_FILE_SIZE,
+        });
     }
     let data = std::fs::read(path).map_err(io)?;
     parse(&data, path)
@@ -61,7 +71,10 @@ pub fn load(path: &Path) -> Result<Document> {
 
 /// Parses SVG data; `path` only names the document in messages.
 pub fn parse(data: &[u8], path: &Path) -> Result<Document> {
-    let not_svg = |reason: String| Error::NotSvg { path: path.to_path_buf(), reason };
+    let not_svg = |reason: String| Error::NotSvg {
+        path: path.to_path_buf(),
+        reason,
+    };
     let text = std::str::from_utf8(data).map_err(|_| not_svg("not UTF-8 text".into()))?;
     let xml = usvg::roxmltree::Document::parse(text).map_err(|e| not_svg(e.to_string()))?;
     let tree = usvg::Tree::from_xmltree(&xml, &usvg::Options::default())
@@ -77,7 +90,13 @@ pub fn parse(data: &[u8], path: &Path) -> Result<Document> {
         fill: Paint::default(),
         warnings: unsupported_elements(&xml),
     };
-    let mut walker = Walker { canvas_to_user, tolerance, shapes: Vec::new(), fill: None, doc: &mut doc };
+    let mut walker = Walker {
+        canvas_to_user,
+        tolerance,
+        shapes: Vec::new(),
+        fill: None,
+        doc: &mut doc,
+    };
     walker.group(tree.root());
     let shapes = std::mem::take(&mut walker.shapes);
     let fill = walker.fill;
@@ -88,12 +107,18 @@ pub fn parse(data: &[u8], path: &Path) -> Result<Document> {
         } else {
             format!(" ({})", doc.warnings.join("; "))
         };
-        return Err(Error::NoGeometry { path: path.to_path_buf(), detail });
+        return Err(Error::NoGeometry {
+            path: path.to_path_buf(),
+            detail,
+        });
     }
     let all: Vec<Vec<Vec<[f64; 2]>>> = shapes.into_iter().flat_map(|r| region_to_xy(&r)).collect();
     doc.region = region_from_xy(all.simplify_shape_as::<i64>(FillRule::NonZero));
     if doc.region.is_empty() {
-        return Err(Error::NoGeometry { path: path.to_path_buf(), detail: " (all filled paths have zero area)".into() });
+        return Err(Error::NoGeometry {
+            path: path.to_path_buf(),
+            detail: " (all filled paths have zero area)".into(),
+        });
     }
     Ok(doc)
 }
@@ -138,7 +163,11 @@ impl Walker<'_> {
         let abs = Affine::new([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from));
         let bez = to_bez(p.data(), self.canvas_to_user * abs);
         let rings: Vec<Ring> = flatten_path(&bez, self.tolerance);
-        if rings.iter().flatten().any(|q| q.x.abs() > MAX_COORDINATE || q.y.abs() > MAX_COORDINATE) {
+        if rings
+            .iter()
+            .flatten()
+            .any(|q| q.x.abs() > MAX_COORDINATE || q.y.abs() > MAX_COORDINATE)
+        {
             self.warn("a path with coordinates beyond 1e7 is ignored");
             return;
         }
@@ -146,7 +175,10 @@ impl Walker<'_> {
             usvg::FillRule::NonZero => FillRule::NonZero,
             usvg::FillRule::EvenOdd => FillRule::EvenOdd,
         };
-        let xy: Vec<Vec<[f64; 2]>> = rings.iter().map(|r| r.iter().map(|q| [q.x, q.y]).collect()).collect();
+        let xy: Vec<Vec<[f64; 2]>> = rings
+            .iter()
+            .map(|r| r.iter().map(|q| [q.x, q.y]).collect())
+            .collect();
         let region = region_from_xy(xy.simplify_shape_as::<i64>(rule));
         if region.is_empty() {
             return;
@@ -167,24 +199,37 @@ impl Walker<'_> {
 fn paint_of(fill: &usvg::Fill, doc: &mut Document) -> Paint {
     let opacity = fill.opacity().get() as f64;
     match fill.paint() {
-        usvg::Paint::Color(c) => Paint { rgb: [c.red, c.green, c.blue], opacity },
+        usvg::Paint::Color(c) => Paint {
+            rgb: [c.red, c.green, c.blue],
+            opacity,
+        },
         usvg::Paint::LinearGradient(g) => gradient_paint(g.stops(), opacity, doc),
         usvg::Paint::RadialGradient(g) => gradient_paint(g.stops(), opacity, doc),
         usvg::Paint::Pattern(_) => {
             doc.warnings.push("pattern fill drawn as black".into());
-            Paint { rgb: [0, 0, 0], opacity }
+            Paint {
+                rgb: [0, 0, 0],
+                opacity,
+            }
         }
     }
 }
 
 fn gradient_paint(stops: &[usvg::Stop], opacity: f64, doc: &mut Document) -> Paint {
-    doc.warnings.push("gradient fill drawn as its first stop colour".into());
+    doc.warnings
+        .push("gradient fill drawn as its first stop colour".into());
     match stops.first() {
         Some(s) => {
             let c = s.color();
-            Paint { rgb: [c.red, c.green, c.blue], opacity: opacity * s.opacity().get() as f64 }
+            Paint {
+                rgb: [c.red, c.green, c.blue],
+                opacity: opacity * s.opacity().get() as f64,
+            }
         }
-        None => Paint { rgb: [0, 0, 0], opacity },
+        None => Paint {
+            rgb: [0, 0, 0],
+            opacity,
+        },
     }
 }
 
@@ -222,7 +267,12 @@ fn view_box_of(xml: &usvg::roxmltree::Document, width: f64, height: f64) -> (Rec
     let root = xml.root_element();
     let nums: Vec<f64> = root
         .attribute("viewBox")
-        .map(|v| v.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).filter_map(|s| s.parse().ok()).collect())
+        .map(|v| {
+            v.split(|c: char| c == ',' || c.is_whitespace())
+                .filter(|s| !s.is_empty())
+                .filter_map(|s| s.parse().ok())
+                .collect()
+        })
         .unwrap_or_default();
     let canvas = Rect::new(0.0, 0.0, width, height);
     if nums.len() != 4 || !(nums[2] > 0.0 && nums[3] > 0.0) || nums.iter().any(|v| !v.is_finite()) {
@@ -234,7 +284,11 @@ fn view_box_of(xml: &usvg::roxmltree::Document, width: f64, height: f64) -> (Rec
     let to_canvas = if par.trim_start().starts_with("none") {
         Affine::new([sx, 0.0, 0.0, sy, -vb.x0 * sx, -vb.y0 * sy])
     } else {
-        let s = if par.contains("slice") { sx.max(sy) } else { sx.min(sy) };
+        let s = if par.contains("slice") {
+            sx.max(sy)
+        } else {
+            sx.min(sy)
+        };
         let tx = (width - vb.width() * s) / 2.0 - vb.x0 * s;
         let ty = (height - vb.height() * s) / 2.0 - vb.y0 * s;
         Affine::new([s, 0.0, 0.0, s, tx, ty])
@@ -268,7 +322,8 @@ mod tests {
 
     #[test]
     fn coordinates_stay_in_view_box_units() {
-        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" width="20" height="20" viewBox="0 0 10 10">
+        let svg =
+            br#"<svg xmlns="http://www.w3.org/2000/svg" width="20" height="20" viewBox="0 0 10 10">
             <rect x="1" y="1" width="4" height="4" fill="red"/></svg>"#;
         let doc = parse(svg, Path::new("t.svg")).unwrap();
         assert!((region_area(&doc.region) - 16.0).abs() < 1e-6);
@@ -281,6 +336,9 @@ mod tests {
         let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
             <path fill="none" stroke="black" d="M0 0L10 10"/></svg>"#;
         let err = parse(svg, Path::new("line.svg")).unwrap_err().to_string();
-        assert!(err.contains("line.svg") && err.contains("stroke-only"), "{err}");
+        assert!(
+            err.contains("line.svg") && err.contains("stroke-only"),
+            "{err}"
+        );
     }
 }

@@ -54,8 +54,15 @@ struct Args {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, e.g. 512x512")?;
-    let p = |v: &str| v.trim().parse::<u32>().ok().filter(|&n| (1..=16384).contains(&n));
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or("expected WIDTHxHEIGHT, e.g. 512x512")?;
+    let p = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|&n| (1..=16384).contains(&n))
+    };
     match (p(w), p(h)) {
         (Some(w), Some(h)) => Ok((w, h)),
         _ => Err("width and height must be whole numbers from 1 to 16384".into()),
@@ -84,16 +91,24 @@ fn main() -> ExitCode {
 
 fn run(args: &Args) -> Result<(), Error> {
     if args.output.is_none() && args.frames.is_none() {
-        return Err(Error::Usage("nothing to write: give -o FILE (or -o -) and/or --frames DIR".into()));
+        return Err(Error::Usage(
+            "nothing to write: give -o FILE (or -o -) and/or --frames DIR".into(),
+        ));
     }
     if !(args.duration.is_finite() && args.duration > 0.0) {
-        return Err(Error::Usage("--duration must be a positive number of seconds".into()));
+        return Err(Error::Usage(
+            "--duration must be a positive number of seconds".into(),
+        ));
     }
     let repeat = match args.repeat.as_str() {
         "indefinite" => smil::Repeat::Indefinite,
         n => match n.parse::<f64>() {
             Ok(v) if v.is_finite() && v > 0.0 => smil::Repeat::Count(v),
-            _ => return Err(Error::Usage(format!("--repeat takes a positive count or \"indefinite\", not \"{n}\""))),
+            _ => {
+                return Err(Error::Usage(format!(
+                    "--repeat takes a positive count or \"indefinite\", not \"{n}\""
+                )))
+            }
         },
     };
     let density = match args.spacing {
@@ -112,26 +127,58 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     let view_box = input::place(&a, &mut b);
-    let morph = Morph::new(&a.region, &b.region, &Options { density, shape: args.paths }).map_err(|e| name_pair(e, args))?;
+    let morph = Morph::new(
+        &a.region,
+        &b.region,
+        &Options {
+            density,
+            shape: args.paths,
+        },
+    )
+    .map_err(|e| name_pair(e, args))?;
     let fills = (a.fill, b.fill);
-    let decimals = args.precision.map_or_else(|| output::default_decimals(view_box.width().max(view_box.height())), usize::from);
+    let decimals = args.precision.map_or_else(
+        || output::default_decimals(view_box.width().max(view_box.height())),
+        usize::from,
+    );
     if let Some(out) = &args.output {
-        let anim = smil::Animation { keyframes: args.keyframes as usize, duration: args.duration, repeat, easing: args.easing, decimals };
+        let anim = smil::Animation {
+            keyframes: args.keyframes as usize,
+            duration: args.duration,
+            repeat,
+            easing: args.easing,
+            decimals,
+        };
         let svg = smil::animated_svg(&morph, view_box, fills, &anim);
         if out.as_os_str() == "-" {
             use std::io::Write;
             let mut so = std::io::stdout().lock();
             so.write_all(svg.as_bytes())
                 .and_then(|_| so.write_all(b"\n"))
-                .map_err(|source| Error::Io { path: "standard output".into(), source })?;
+                .map_err(|source| Error::Io {
+                    path: "standard output".into(),
+                    source,
+                })?;
         } else {
             output::write_atomic(out, svg.as_bytes())?;
         }
     }
     if let Some(dir) = &args.frames {
-        let written = frames::write_frames(&morph, view_box, fills, dir, args.keyframes as usize, args.easing, args.size)?;
+        let written = frames::write_frames(
+            &morph,
+            view_box,
+            fills,
+            dir,
+            args.keyframes as usize,
+            args.easing,
+            args.size,
+        )?;
         if !args.quiet {
-            eprintln!("svgmorph: wrote {} frames to {}", written.len(), dir.display());
+            eprintln!(
+                "svgmorph: wrote {} frames to {}",
+                written.len(),
+                dir.display()
+            );
         }
     }
     Ok(())

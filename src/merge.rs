@@ -27,10 +27,16 @@ pub fn merge(layout: &Layout, parts: &[PartPaths]) -> Vec<Track> {
     let mut tracks = Vec::new();
     for run in &layout.runs {
         match run.border {
-            Border::Shared => tracks.extend(run.chain[..run.chain.len() - 1].iter().map(|&p| Track::Fixed(p))),
+            Border::Shared => tracks.extend(
+                run.chain[..run.chain.len() - 1]
+                    .iter()
+                    .map(|&p| Track::Fixed(p)),
+            ),
             Border::Part(i) => {
                 tracks.push(Track::Fixed(parts[i].v0));
-                tracks.extend((0..parts[i].paths.len()).map(|index| Track::Moving { part: i, index }));
+                tracks.extend(
+                    (0..parts[i].paths.len()).map(|index| Track::Moving { part: i, index }),
+                );
             }
         }
     }
@@ -39,18 +45,13 @@ pub fn merge(layout: &Layout, parts: &[PartPaths]) -> Vec<Track> {
 
 /// The ring at time `t`.
 pub fn ring_at(tracks: &[Track], parts: &[PartPaths], t: f64) -> Ring {
-    let u: Vec<f64> = parts
-        .iter()
-        .map(|p| match p.kind {
-            crate::chains::PartKind::Absorbed => t,
-            crate::chains::PartKind::Grown => 1.0 - t,
-        })
-        .collect();
+    let sections: Vec<Vec<Point>> = parts.iter().map(|p| p.section_at(t)).collect();
     tracks
         .iter()
         .map(|tr| match *tr {
             Track::Fixed(p) => p,
-            Track::Moving { part, index } => parts[part].paths[index].at(u[part]),
+            // Section index 0 is v_I0; moving vertex k is at k + 1.
+            Track::Moving { part, index } => sections[part][index + 1],
         })
         .collect()
 }

@@ -24,7 +24,10 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { density: Density::Points(DEFAULT_POINTS), shape: PathShape::Auto }
+        Options {
+            density: Density::Points(DEFAULT_POINTS),
+            shape: PathShape::Auto,
+        }
     }
 }
 
@@ -66,7 +69,14 @@ impl Morph {
             .map(|p| paths::perimeter(p, distance::split_by_geodesic(p), options.shape))
             .collect();
         let tracks = merge::merge(&layout, &parts);
-        Ok(Morph { a: a.clone(), b: b.clone(), overlap: ov, layout, parts, tracks })
+        Ok(Morph {
+            a: a.clone(),
+            b: b.clone(),
+            overlap: ov,
+            layout,
+            parts,
+            tracks,
+        })
     }
 
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
@@ -81,14 +91,21 @@ impl Morph {
 }
 
 fn spacing(a: &Region, b: &Region, density: Density) -> Result<f64> {
-    let longest = |r: &Region| r.iter().flatten().map(|ring| ring_length(ring)).sum::<f64>();
+    let longest = |r: &Region| {
+        r.iter()
+            .flatten()
+            .map(|ring| ring_length(ring))
+            .sum::<f64>()
+    };
     let len = longest(a).max(longest(b));
     let s = match density {
         Density::Spacing(s) => s,
         Density::Points(n) => len / n.max(8) as f64,
     };
     if !(s.is_finite() && s > 0.0) {
-        return Err(Error::Usage(format!("spacing must be a positive number, got {s}")));
+        return Err(Error::Usage(format!(
+            "spacing must be a positive number, got {s}"
+        )));
     }
     // Never more than a million vertices, whatever was asked.
     Ok(s.max(len / 1.0e6))

@@ -33,9 +33,18 @@ fn options() -> OverlayOptions<f64, i64> {
 /// Computes core, absorbed and grown parts of `a` morphing into `b`.
 pub fn overlap(a: &Region, b: &Region) -> Overlap {
     let (a, b) = (region_to_xy(a), region_to_xy(b));
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(&a, &b, options(), Solver::default());
+    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+        &a,
+        &b,
+        options(),
+        Solver::default(),
+    );
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
-        return Overlap { core: Vec::new(), absorbed: Vec::new(), grown: Vec::new() };
+        return Overlap {
+            core: Vec::new(),
+            absorbed: Vec::new(),
+            grown: Vec::new(),
+        };
     };
     let mut buf = BooleanExtractionBuffer::default();
     let mut get = |rule| region_from_xy(graph.extract_shapes(rule, &mut buf));
@@ -49,7 +58,12 @@ pub fn overlap(a: &Region, b: &Region) -> Overlap {
 /// Applies one boolean operation to two regions (used by the quality measures).
 pub fn boolean(a: &Region, b: &Region, rule: OverlayRule) -> Region {
     let (a, b) = (region_to_xy(a), region_to_xy(b));
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(&a, &b, OverlayOptions::default(), Solver::default());
+    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+        &a,
+        &b,
+        OverlayOptions::default(),
+        Solver::default(),
+    );
     region_from_xy(ov.overlay(rule, FillRule::NonZero))
 }
 
@@ -77,7 +91,11 @@ mod tests {
         let a = rect(0.0, 0.0, 4.0, 4.0);
         let b = rect(2.0, 1.0, 7.0, 3.0);
         let o = overlap(&a, &b);
-        let (c, p, q) = (region_area(&o.core), region_area(&o.absorbed), region_area(&o.grown));
+        let (c, p, q) = (
+            region_area(&o.core),
+            region_area(&o.absorbed),
+            region_area(&o.grown),
+        );
         assert!((c - 4.0).abs() < 1e-9);
         assert!((c + p - 16.0).abs() < 1e-9);
         assert!((c + q - 10.0).abs() < 1e-9);

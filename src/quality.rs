@@ -66,18 +66,31 @@ pub struct Frame {
 /// Measures every one of `frames` evenly spaced instants of morph time.
 pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
     let frames = frames.max(2);
+    let ts: Vec<f64> = (0..frames)
+        .map(|i| i as f64 / (frames - 1) as f64)
+        .collect();
+    frames_at(morph, &ts)
+}
+
+/// Measures the morph at the given instants of morph time (the first is compared with A when
+/// it is 0, the last with B when it is 1).
+pub fn frames_at(morph: &Morph, ts: &[f64]) -> Vec<Frame> {
     let c = &morph.overlap.core;
     let (p, q) = (&morph.overlap.absorbed, &morph.overlap.grown);
     let union = boolean(&morph.a, &morph.b, OverlayRule::Union);
-    let (ac, ap, aq, au) = (region_area(c), region_area(p), region_area(q), region_area(&union));
-    (0..frames)
-        .map(|i| {
-            let t = i as f64 / (frames - 1) as f64;
+    let (ac, ap, aq, au) = (
+        region_area(c),
+        region_area(p),
+        region_area(q),
+        region_area(&union),
+    );
+    ts.iter()
+        .map(|&t| {
             let rings = morph.rings_at(t);
             let mr = as_region(&rings);
-            let end_error = if i == 0 {
+            let end_error = if t == 0.0 {
                 area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a)
-            } else if i == frames - 1 {
+            } else if t == 1.0 {
                 area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b)
             } else {
                 0.0
@@ -86,10 +99,22 @@ pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
                 t,
                 ring_lengths: rings.iter().map(|r| r.len()).collect(),
                 crossings: crossings(&rings),
-                core_coverage: if ac > 0.0 { area_with(&mr, c, OverlayRule::Intersect) / ac } else { 1.0 },
+                core_coverage: if ac > 0.0 {
+                    area_with(&mr, c, OverlayRule::Intersect) / ac
+                } else {
+                    1.0
+                },
                 outside: area_with(&mr, &union, OverlayRule::Difference) / au,
-                absorbed_left: if ap > 0.0 { area_with(&mr, p, OverlayRule::Intersect) / ap } else { 0.0 },
-                grown_so_far: if aq > 0.0 { area_with(&mr, q, OverlayRule::Intersect) / aq } else { 0.0 },
+                absorbed_left: if ap > 0.0 {
+                    area_with(&mr, p, OverlayRule::Intersect) / ap
+                } else {
+                    0.0
+                },
+                grown_so_far: if aq > 0.0 {
+                    area_with(&mr, q, OverlayRule::Intersect) / aq
+                } else {
+                    0.0
+                },
                 end_error: end_error.max(0.0),
             }
         })
@@ -98,7 +123,11 @@ pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
 
 /// Measures a morph at `frames` evenly spaced instants of morph time.
 pub fn measure(morph: &Morph, n: usize) -> Measures {
-    let fs = frames(morph, n);
+    summarize(morph, &frames(morph, n))
+}
+
+/// Sums up per-frame measures (in time order) into one line.
+pub fn summarize(morph: &Morph, fs: &[Frame]) -> Measures {
     let last = fs.len() - 1;
     Measures {
         frames: fs.len(),
@@ -111,7 +140,9 @@ pub fn measure(morph: &Morph, n: usize) -> Measures {
         max_outside: fs.iter().map(|f| f.outside).fold(0.0, f64::max),
         max_regression: fs
             .windows(2)
-            .map(|w| (w[1].absorbed_left - w[0].absorbed_left).max(w[0].grown_so_far - w[1].grown_so_far))
+            .map(|w| {
+                (w[1].absorbed_left - w[0].absorbed_left).max(w[0].grown_so_far - w[1].grown_so_far)
+            })
             .fold(0.0, f64::max),
     }
 }

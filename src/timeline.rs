@@ -40,7 +40,9 @@ impl FromStr for Easing {
             "ease-in" => Ok(Easing::EaseIn),
             "ease-out" => Ok(Easing::EaseOut),
             "ease-in-out" => Ok(Easing::EaseInOut),
-            _ => Err(format!("unknown easing '{s}' (linear, ease-in, ease-out, ease-in-out)")),
+            _ => Err(format!(
+                "unknown easing '{s}' (linear, ease-in, ease-out, ease-in-out)"
+            )),
         }
     }
 }
@@ -57,7 +59,12 @@ mod tests {
 
     #[test]
     fn easings_fix_the_ends_and_are_monotone() {
-        for e in [Easing::Linear, Easing::EaseIn, Easing::EaseOut, Easing::EaseInOut] {
+        for e in [
+            Easing::Linear,
+            Easing::EaseIn,
+            Easing::EaseOut,
+            Easing::EaseInOut,
+        ] {
             assert_eq!(e.apply(0.0), 0.0);
             assert_eq!(e.apply(1.0), 1.0);
             let v: Vec<f64> = key_times(50).into_iter().map(|x| e.apply(x)).collect();

@@ -62,7 +62,12 @@ impl Triangulation {
                 }
             }
         }
-        Some(Triangulation { pts: ring.to_vec(), tris, nbr, around })
+        Some(Triangulation {
+            pts: ring.to_vec(),
+            tris,
+            nbr,
+            around,
+        })
     }
 
     /// The shortest path inside the polygon from vertex `a` to vertex `b`, both included.
@@ -267,10 +272,19 @@ mod tests {
     /// A U-shaped polygon (counter-clockwise): the way from one arm's tip to the other's must
     /// go round the inner corners (2,1) and (3,1)... here (1,3) and (2,3) in y-up terms.
     fn u_shape() -> Vec<Point> {
-        [(0.0, 0.0), (3.0, 0.0), (3.0, 3.0), (2.0, 3.0), (2.0, 1.0), (1.0, 1.0), (1.0, 3.0), (0.0, 3.0)]
-            .iter()
-            .map(|&(x, y)| Point::new(x, y))
-            .collect()
+        [
+            (0.0, 0.0),
+            (3.0, 0.0),
+            (3.0, 3.0),
+            (2.0, 3.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 3.0),
+            (0.0, 3.0),
+        ]
+        .iter()
+        .map(|&(x, y)| Point::new(x, y))
+        .collect()
     }
 
     #[test]
@@ -280,7 +294,10 @@ mod tests {
         let p = t.shortest_path(2, 7).unwrap();
         assert_eq!(p.first(), Some(&Point::new(3.0, 3.0)));
         assert_eq!(p.last(), Some(&Point::new(0.0, 3.0)));
-        assert!(p.contains(&Point::new(2.0, 1.0)) && p.contains(&Point::new(1.0, 1.0)), "{p:?}");
+        assert!(
+            p.contains(&Point::new(2.0, 1.0)) && p.contains(&Point::new(1.0, 1.0)),
+            "{p:?}"
+        );
         let expect = 2.0 * (1.0f64 + 4.0).sqrt() + 1.0;
         assert!((chain_length(&p) - expect).abs() < 1e-9);
     }
@@ -288,10 +305,20 @@ mod tests {
     #[test]
     fn visible_vertices_are_joined_straight_and_hidden_ones_bend() {
         let t = Triangulation::new(&u_shape()).unwrap();
-        assert_eq!(t.shortest_path(0, 1).unwrap(), vec![Point::new(0.0, 0.0), Point::new(3.0, 0.0)]);
+        assert_eq!(
+            t.shortest_path(0, 1).unwrap(),
+            vec![Point::new(0.0, 0.0), Point::new(3.0, 0.0)]
+        );
         // (0,0) to (3,3) passes under the notch, touching its corner (2,1).
         let p = t.shortest_path(0, 2).unwrap();
-        assert_eq!(p, vec![Point::new(0.0, 0.0), Point::new(2.0, 1.0), Point::new(3.0, 3.0)]);
+        assert_eq!(
+            p,
+            vec![
+                Point::new(0.0, 0.0),
+                Point::new(2.0, 1.0),
+                Point::new(3.0, 3.0)
+            ]
+        );
     }
 
     #[test]

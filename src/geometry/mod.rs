@@ -31,7 +31,12 @@ pub(crate) fn from_xy(p: [f64; 2]) -> Point {
 pub(crate) fn region_to_xy(region: &Region) -> Vec<Vec<Vec<[f64; 2]>>> {
     region
         .iter()
-        .map(|shape| shape.iter().map(|r| r.iter().copied().map(to_xy).collect()).collect())
+        .map(|shape| {
+            shape
+                .iter()
+                .map(|r| r.iter().copied().map(to_xy).collect())
+                .collect()
+        })
         .collect()
 }
 
@@ -39,6 +44,11 @@ pub(crate) fn region_to_xy(region: &Region) -> Vec<Vec<Vec<[f64; 2]>>> {
 pub(crate) fn region_from_xy(shapes: Vec<Vec<Vec<[f64; 2]>>>) -> Region {
     shapes
         .into_iter()
-        .map(|shape| shape.into_iter().map(|r| r.into_iter().map(from_xy).collect()).collect())
+        .map(|shape| {
+            shape
+                .into_iter()
+                .map(|r| r.into_iter().map(from_xy).collect())
+                .collect()
+        })
         .collect()
 }

@@ -74,8 +74,14 @@ pub fn bbox<'a>(points: impl IntoIterator<Item = &'a Point>) -> Option<Rect> {
 /// Touching at an end point, or overlapping collinearly, does not count: rings that touch
 /// themselves without crossing are not self-intersecting for a renderer.
 pub fn segments_cross(p1: Point, p2: Point, q1: Point, q2: Point) -> bool {
+    segments_cross_eps(p1, p2, q1, q2, 0.0)
+}
+
+/// [`segments_cross`] where an end point within `tol` of the other segment's line counts as
+/// touching it, not crossing.
+pub fn segments_cross_eps(p1: Point, p2: Point, q1: Point, q2: Point, tol: f64) -> bool {
     let scale = (p2 - p1).hypot().max((q2 - q1).hypot());
-    let eps = 1e-9 * scale * scale;
+    let eps = (1e-9 * scale + tol) * scale;
     let d1 = cross(q1, q2, p1);
     let d2 = cross(q1, q2, p2);
     let d3 = cross(p1, p2, q1);
@@ -102,9 +108,19 @@ pub fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
 ///
 /// Edges are compared in a sweep over x, so the cost is close to linear for well-spread rings.
 pub fn crossings(rings: &[Ring]) -> usize {
+    crossing_pairs(rings).len()
+}
+
+/// The crossing pairs of edges, each as ((ring, edge), (ring, edge)); edge i runs from vertex i
+/// to vertex i + 1 of the ring with consecutive repeats removed.
+///
+/// Points closer than a billionth of the drawing's size count as one (bunched vertices of a
+/// front differ by rounding only), and so does touching within that distance.
+pub fn crossing_pairs(rings: &[Ring]) -> Vec<((usize, usize), (usize, usize))> {
+    let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
     let mut edges: Vec<(Point, Point, usize, usize, usize)> = Vec::new();
     for (ri, ring) in rings.iter().enumerate() {
-        let r = dedup_ring(ring, 0.0);
+        let r = dedup_ring(ring, tol);
         let n = r.len();
         if n < 3 {
             continue;
@@ -114,7 +130,7 @@ pub fn crossings(rings: &[Ring]) -> usize {
         }
     }
     edges.sort_by(|a, b| a.0.x.min(a.1.x).total_cmp(&b.0.x.min(b.1.x)));
-    let mut count = 0;
+    let mut found = Vec::new();
     for i in 0..edges.len() {
         let (a1, a2, ra, ia, na) = edges[i];
         let max_x = a1.x.max(a2.x);
@@ -129,12 +145,59 @@ pub fn crossings(rings: &[Ring]) -> usize {
             if a1.y.max(a2.y) < b1.y.min(b2.y) || b1.y.max(b2.y) < a1.y.min(a2.y) {
                 continue;
             }
-            if segments_cross(a1, a2, b1, b2) {
-                count += 1;
+            if segments_cross_eps(a1, a2, b1, b2, tol) {
+                found.push(((ra, ia), (rb, ib)));
             }
         }
     }
-    count
+    found
+}
+
+/// The point where segments p1–p2 and q1–q2 meet (on their lines; the middle of p1–p2 if
+/// they are parallel).
+pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
+    let (r, s) = (p2 - p1, q2 - q1);
+    let den = r.cross(s);
+    if den == 0.0 {
+        return p1.midpoint(p2);
+    }
+    let t = ((q1 - p1).cross(s) / den).clamp(0.0, 1.0);
+    p1 + r * t
+}
+
+/// Cuts small loops out of an open chain: where edge i crosses a later edge j and the loop
+/// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
+/// point. The end points never move and the vertex count stays.
+pub fn cut_loops(chain: &mut [Point], max_span: usize) {
+    let n = chain.len();
+    if n < 4 {
+        return;
+    }
+    for _ in 0..32 {
+        let ring: Ring = chain.to_vec();
+        let tol = bbox(&ring).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+        // Crossings within the chain (the closing edge n-1 → 0 is not part of it).
+        let mut best: Option<(usize, usize)> = None;
+        for i in 0..n - 1 {
+            for j in i + 2..n - 1 {
+                if j - i > max_span {
+                    break;
+                }
+                if best.is_some_and(|(a, b)| b - a <= j - i) {
+                    break;
+                }
+                if segments_cross_eps(chain[i], chain[i + 1], chain[j], chain[j + 1], tol) {
+                    best = Some((i, j));
+                    break;
+                }
+            }
+        }
+        let Some((i, j)) = best else { return };
+        let x = intersection(chain[i], chain[i + 1], chain[j], chain[j + 1]);
+        for p in chain[i + 1..=j].iter_mut() {
+            *p = x;
+        }
+    }
 }
 
 /// Turning angle at `b` between the edges a→b and b→c, in radians within [0, π].
@@ -178,6 +241,34 @@ mod tests {
         ];
         assert_eq!(crossings(&[bowtie]), 1);
         assert_eq!(crossings(&[square()]), 0);
+    }
+
+    #[test]
+    fn a_small_loop_is_cut_at_its_crossing() {
+        let p = |x: f64, y: f64| Point::new(x, y);
+        // A chain that loops back over itself between (1,0) and (2,0).
+        let mut chain = vec![
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(2.0, 1.0),
+            p(1.0, 1.0),
+            p(1.0, -1.0),
+            p(3.0, -1.0),
+        ];
+        let open_crossings = |c: &[Point]| {
+            (0..4)
+                .flat_map(|i| (i + 2..5).map(move |j| (i, j)))
+                .filter(|&(i, j)| segments_cross(c[i], c[i + 1], c[j], c[j + 1]))
+                .count()
+        };
+        assert_eq!(open_crossings(&chain), 1);
+        cut_loops(&mut chain, 10);
+        assert_eq!(chain.len(), 6);
+        assert_eq!(chain[1], p(1.0, 0.0));
+        assert_eq!(chain[3], p(1.0, 0.0));
+        assert_eq!(chain[0], p(0.0, 0.0));
+        assert_eq!(chain[5], p(3.0, -1.0));
+        assert_eq!(open_crossings(&chain), 0);
     }
 
     #[test]

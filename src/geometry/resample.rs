@@ -30,7 +30,11 @@ pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
 /// Appends the resampled run without its first point (already in `out`).
 fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
     let len = chain_length(run);
-    let pieces = if spacing > 0.0 { (len / spacing).round().max(1.0) as usize } else { 1 };
+    let pieces = if spacing > 0.0 {
+        (len / spacing).round().max(1.0) as usize
+    } else {
+        1
+    };
     let step = len / pieces as f64;
     let mut seg = 0;
     let mut seg_start = 0.0;
@@ -41,7 +45,11 @@ fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
             seg += 1;
         }
         let l = run[seg].distance(run[seg + 1]);
-        let f = if l > 0.0 { ((target - seg_start) / l).clamp(0.0, 1.0) } else { 0.0 };
+        let f = if l > 0.0 {
+            ((target - seg_start) / l).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         out.push(run[seg].lerp(run[seg + 1], f));
     }
     out.push(run[run.len() - 1]);
@@ -81,7 +89,11 @@ mod tests {
 
     #[test]
     fn straight_chain_is_spaced_evenly_and_keeps_ends() {
-        let chain = [Point::new(0.0, 0.0), Point::new(3.0, 0.0), Point::new(10.0, 0.0)];
+        let chain = [
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 0.0),
+            Point::new(10.0, 0.0),
+        ];
         let r = resample_chain(&chain, 1.0);
         assert_eq!(r.len(), 11);
         assert_eq!(r[0], chain[0]);
@@ -94,7 +106,11 @@ mod tests {
     #[test]
     fn corners_are_kept_exactly() {
         // An L whose corner falls between two equidistant samples of the whole chain.
-        let chain = [Point::new(0.0, 0.0), Point::new(2.5, 0.0), Point::new(2.5, 2.5)];
+        let chain = [
+            Point::new(0.0, 0.0),
+            Point::new(2.5, 0.0),
+            Point::new(2.5, 2.5),
+        ];
         let r = resample_chain(&chain, 1.0);
         assert!(r.contains(&Point::new(2.5, 0.0)));
         // Each leg is cut into round(2.5) = 2 or 3 equal pieces.
@@ -106,7 +122,11 @@ mod tests {
 
     #[test]
     fn point_at_walks_arc_length() {
-        let chain = [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0)];
+        let chain = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+        ];
         let cum = cumulative_lengths(&chain);
         assert_eq!(point_at(&chain, &cum, 1.5), Point::new(1.0, 0.5));
         assert_eq!(point_at(&chain, &cum, 5.0), Point::new(1.0, 1.0));

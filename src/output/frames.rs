@@ -11,7 +11,13 @@ use std::path::{Path, PathBuf};
 
 /// Renders one frame of the morph at morph time `t` into a pixmap of `size` pixels; the view box
 /// is fitted and centred.
-pub fn render(morph: &Morph, view_box: Rect, fills: (Paint, Paint), t: f64, size: (u32, u32)) -> Result<resvg::tiny_skia::Pixmap> {
+pub fn render(
+    morph: &Morph,
+    view_box: Rect,
+    fills: (Paint, Paint),
+    t: f64,
+    size: (u32, u32),
+) -> Result<resvg::tiny_skia::Pixmap> {
     let svg = static_svg(morph, view_box, fills, t, 6);
     let tree = usvg::Tree::from_str(&svg, &usvg::Options::default())
         .map_err(|e| Error::Unsupported(format!("internal error rendering a frame: {e}")))?;
@@ -19,7 +25,10 @@ pub fn render(morph: &Morph, view_box: Rect, fills: (Paint, Paint), t: f64, size
         .ok_or_else(|| Error::Usage(format!("frame size {}x{} is too large", size.0, size.1)))?;
     let s = tree.size();
     let scale = (size.0 as f32 / s.width()).min(size.1 as f32 / s.height());
-    let (dx, dy) = ((size.0 as f32 - s.width() * scale) / 2.0, (size.1 as f32 - s.height() * scale) / 2.0);
+    let (dx, dy) = (
+        (size.0 as f32 - s.width() * scale) / 2.0,
+        (size.1 as f32 - s.height() * scale) / 2.0,
+    );
     let ts = resvg::tiny_skia::Transform::from_row(scale, 0.0, 0.0, scale, dx, dy);
     resvg::render(&tree, ts, &mut pixmap.as_mut());
     Ok(pixmap)
@@ -36,16 +45,19 @@ pub fn write_frames(
     easing: Easing,
     size: (u32, u32),
 ) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|source| Error::Io { path: dir.to_path_buf(), source })?;
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
     key_times(count)
         .into_par_iter()
         .enumerate()
         .map(|(i, x)| {
             let pixmap = render(morph, view_box, fills, easing.apply(x), size)?;
             let path = dir.join(format!("frame-{i:04}.png"));
-            let png = pixmap
-                .encode_png()
-                .map_err(|e| Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display())))?;
+            let png = pixmap.encode_png().map_err(|e| {
+                Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display()))
+            })?;
             write_atomic(&path, &png)?;
             Ok(path)
         })
@@ -54,7 +66,13 @@ pub fn write_frames(
 
 /// Renders the morph at the given morph times side by side, `cell` pixels square each, on a
 /// white background: a filmstrip to look at.
-pub fn filmstrip(morph: &Morph, view_box: Rect, fills: (Paint, Paint), times: &[f64], cell: u32) -> Result<resvg::tiny_skia::Pixmap> {
+pub fn filmstrip(
+    morph: &Morph,
+    view_box: Rect,
+    fills: (Paint, Paint),
+    times: &[f64],
+    cell: u32,
+) -> Result<resvg::tiny_skia::Pixmap> {
     let w = cell * times.len() as u32;
     let mut strip = resvg::tiny_skia::Pixmap::new(w.max(1), cell.max(1))
         .ok_or_else(|| Error::Usage("filmstrip too large".into()))?;

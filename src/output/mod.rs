@@ -37,7 +37,12 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
             if !d.is_empty() {
                 d.push(' ');
             }
-            let _ = write!(d, "{cmd}{} {}", number(p.x, decimals), number(p.y, decimals));
+            let _ = write!(
+                d,
+                "{cmd}{} {}",
+                number(p.x, decimals),
+                number(p.y, decimals)
+            );
         }
         d.push_str(" Z");
     }
@@ -54,12 +59,19 @@ pub fn default_decimals(size: f64) -> usize {
 /// Writes `data` to `path` through a temporary file in the same folder, then renames it, so
 /// that a failure never leaves a half-written or clobbered file.
 pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
-    let io = |source| Error::Io { path: path.to_path_buf(), source };
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let mut tmp = tempfile::Builder::new().prefix(".svgmorph-").suffix(".tmp").tempfile_in(dir).map_err(io)?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".svgmorph-")
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(io)?;
     tmp.write_all(data).map_err(io)?;
     tmp.as_file().sync_all().map_err(io)?;
     tmp.persist(path).map_err(|e| io(e.error))?;

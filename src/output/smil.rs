@@ -37,9 +37,17 @@ fn colour(p: Paint) -> String {
 }
 
 fn mix(a: Paint, b: Paint, t: f64) -> Paint {
-    let m = |x: u8, y: u8| (x as f64 + (y as f64 - x as f64) * t).round().clamp(0.0, 255.0) as u8;
+    let m = |x: u8, y: u8| {
+        (x as f64 + (y as f64 - x as f64) * t)
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
     Paint {
-        rgb: [m(a.rgb[0], b.rgb[0]), m(a.rgb[1], b.rgb[1]), m(a.rgb[2], b.rgb[2])],
+        rgb: [
+            m(a.rgb[0], b.rgb[0]),
+            m(a.rgb[1], b.rgb[1]),
+            m(a.rgb[2], b.rgb[2]),
+        ],
         opacity: a.opacity + (b.opacity - a.opacity) * t,
     }
 }
@@ -65,11 +73,23 @@ fn animate(attr: &str, values: Vec<String>, times: &str, anim: &Animation) -> An
 }
 
 /// Writes the animated SVG document of a morph.
-pub fn animated_svg(morph: &Morph, view_box: Rect, fills: (Paint, Paint), anim: &Animation) -> String {
+pub fn animated_svg(
+    morph: &Morph,
+    view_box: Rect,
+    fills: (Paint, Paint),
+    anim: &Animation,
+) -> String {
     let times = key_times(anim.keyframes);
     let ts: Vec<f64> = times.iter().map(|&x| anim.easing.apply(x)).collect();
-    let key_times = times.iter().map(|&x| number(x, 4)).collect::<Vec<_>>().join(";");
-    let ds: Vec<String> = ts.iter().map(|&t| path_data(&morph.rings_at(t), anim.decimals)).collect();
+    let key_times = times
+        .iter()
+        .map(|&x| number(x, 4))
+        .collect::<Vec<_>>()
+        .join(";");
+    let ds: Vec<String> = ts
+        .iter()
+        .map(|&t| path_data(&morph.rings_at(t), anim.decimals))
+        .collect();
     let first = ds[0].clone();
     let mut path = Path::new()
         .set("d", first)
@@ -80,18 +100,30 @@ pub fn animated_svg(morph: &Morph, view_box: Rect, fills: (Paint, Paint), anim: 
         path = path.set("fill-opacity", number(fills.0.opacity, 3));
     }
     if fills.0.rgb != fills.1.rgb {
-        let cs = ts.iter().map(|&t| colour(fill_at(fills.0, fills.1, t))).collect();
+        let cs = ts
+            .iter()
+            .map(|&t| colour(fill_at(fills.0, fills.1, t)))
+            .collect();
         path = path.add(animate("fill", cs, &key_times, anim));
     }
     if fills.0.opacity != fills.1.opacity {
-        let os = ts.iter().map(|&t| number(fill_at(fills.0, fills.1, t).opacity, 3)).collect();
+        let os = ts
+            .iter()
+            .map(|&t| number(fill_at(fills.0, fills.1, t).opacity, 3))
+            .collect();
         path = path.add(animate("fill-opacity", os, &key_times, anim));
     }
     document(view_box).add(path).to_string()
 }
 
 /// A static SVG of the morph at morph time `t` (what a frame shows).
-pub fn static_svg(morph: &Morph, view_box: Rect, fills: (Paint, Paint), t: f64, decimals: usize) -> String {
+pub fn static_svg(
+    morph: &Morph,
+    view_box: Rect,
+    fills: (Paint, Paint),
+    t: f64,
+    decimals: usize,
+) -> String {
     let p = fill_at(fills.0, fills.1, t);
     let path = Path::new()
         .set("d", path_data(&morph.rings_at(t), decimals))
@@ -102,7 +134,9 @@ pub fn static_svg(morph: &Morph, view_box: Rect, fills: (Paint, Paint), t: f64, 
 }
 
 fn document(vb: Rect) -> Document {
-    let vb_attr = [vb.x0, vb.y0, vb.width(), vb.height()].map(|v| number(v, 4)).join(" ");
+    let vb_attr = [vb.x0, vb.y0, vb.width(), vb.height()]
+        .map(|v| number(v, 4))
+        .join(" ");
     Document::new()
         .set("viewBox", vb_attr)
         .set("width", number(vb.width(), 4))

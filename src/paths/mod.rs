@@ -40,8 +40,15 @@ impl VertexPath {
     pub fn new(points: Vec<Point>, knots: &[(f64, f64)]) -> VertexPath {
         let cum = cumulative_lengths(&points);
         let len = cum[cum.len() - 1];
-        let timing = knots.iter().map(|&(u, f)| (u.clamp(0.0, 1.0), f.clamp(0.0, 1.0) * len)).collect();
-        VertexPath { points, cum, timing }
+        let timing = knots
+            .iter()
+            .map(|&(u, f)| (u.clamp(0.0, 1.0), f.clamp(0.0, 1.0) * len))
+            .collect();
+        VertexPath {
+            points,
+            cum,
+            timing,
+        }
     }
 
     /// The polyline, start first.
@@ -91,6 +98,10 @@ pub struct PartPaths {
 
 impl PartPaths {
     /// The part's stretch of the morphing ring at time `t`, from v_I0 to v_I1 inclusive.
+    ///
+    /// A front that folds over itself across a few vertices (where paths of the two sides meet,
+    /// or round a tight curl) is cut at its crossing, so the stretch stays simple; the loops cut
+    /// span at most a third of the stretch.
     pub fn section_at(&self, t: f64) -> Vec<Point> {
         let u = match self.kind {
             PartKind::Absorbed => t,
@@ -100,6 +111,8 @@ impl PartPaths {
         out.push(self.v0);
         out.extend(self.paths.iter().map(|p| p.at(u)));
         out.push(self.v1);
+        let span = (out.len() / 3).max(3);
+        crate::geometry::polygon::cut_loops(&mut out, span);
         out
     }
 }
@@ -128,9 +141,15 @@ pub fn score(paths: &PartPaths, part: &crate::chains::Part) -> f64 {
     use crate::geometry::polygon::crossings;
     use i_overlay::core::overlay_rule::OverlayRule;
     let outline = crate::distance::part_ring(part);
-    let area = crate::geometry::polygon::signed_area(&outline).abs().max(1e-12);
+    let area = crate::geometry::polygon::signed_area(&outline)
+        .abs()
+        .max(1e-12);
     let region = vec![vec![outline]];
-    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1].iter().rev().copied().collect();
+    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
+        .iter()
+        .rev()
+        .copied()
+        .collect();
     let mut cross = 0usize;
     let mut worst: f64 = 0.0;
     for s in 0..10 {

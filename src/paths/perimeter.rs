@@ -42,12 +42,20 @@ fn match_side(vi: Point, toward: Point, outs: &[Point], ins: &[Point]) -> Side {
     let (h, g) = (outs.len(), ins.len());
     if h >= g {
         let targets = (0..h).map(|i| (i >= h - g).then(|| i - (h - g))).collect();
-        Side { starts: outs.to_vec(), targets }
+        Side {
+            starts: outs.to_vec(),
+            targets,
+        }
     } else {
         let e = g - h;
-        let mut starts: Vec<Point> = (1..=e).map(|j| vi.lerp(toward, j as f64 / (e + 1) as f64)).collect();
+        let mut starts: Vec<Point> = (1..=e)
+            .map(|j| vi.lerp(toward, j as f64 / (e + 1) as f64))
+            .collect();
         starts.extend_from_slice(outs);
-        Side { starts, targets: (0..g).map(Some).collect() }
+        Side {
+            starts,
+            targets: (0..g).map(Some).collect(),
+        }
     }
 }
 
@@ -71,13 +79,20 @@ impl Matching {
         let (h, g) = (split.out.min(m), split.inner.min(n));
         let (v0, v1) = (co[0], co[m + 1]);
         let mid = v0.midpoint(v1);
-        let first = |outs: &[Point]| outs.first().copied().unwrap_or(if m == 0 { mid } else { co[1] });
+        let first = |outs: &[Point]| {
+            outs.first()
+                .copied()
+                .unwrap_or(if m == 0 { mid } else { co[1] })
+        };
         let outs0: Vec<Point> = co[1..=h].to_vec();
         let outs1: Vec<Point> = co[h + 1..=m].iter().rev().copied().collect();
         let ins0: Vec<Point> = ci[1..=g].to_vec();
         let ins1: Vec<Point> = ci[g + 1..=n].iter().rev().copied().collect();
         let s0 = match_side(v0, first(&outs0), &outs0, &ins0);
-        let toward1 = outs1.first().copied().unwrap_or(if m == 0 { mid } else { co[m] });
+        let toward1 = outs1
+            .first()
+            .copied()
+            .unwrap_or(if m == 0 { mid } else { co[m] });
         let s1 = match_side(v1, toward1, &outs1, &ins1);
         let (k0, k1) = (s0.starts.len(), s1.starts.len());
         let k = k0 + k1;
@@ -86,9 +101,23 @@ impl Matching {
         ring.extend(s1.starts.iter().rev());
         ring.push(v1);
         ring.extend(ci[1..=n].iter().rev());
-        let mut targets: Vec<usize> = s0.targets.iter().map(|t| t.map_or(0, |i| k + 1 + n - i)).collect();
-        targets.extend(s1.targets.iter().rev().map(|t| t.map_or(k + 1, |i| k + 2 + i)));
-        Matching { ring, k0, k1, targets }
+        let mut targets: Vec<usize> = s0
+            .targets
+            .iter()
+            .map(|t| t.map_or(0, |i| k + 1 + n - i))
+            .collect();
+        targets.extend(
+            s1.targets
+                .iter()
+                .rev()
+                .map(|t| t.map_or(k + 1, |i| k + 2 + i)),
+        );
+        Matching {
+            ring,
+            k0,
+            k1,
+            targets,
+        }
     }
 
     /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
@@ -98,7 +127,10 @@ impl Matching {
 
     /// The boundary walk from moving vertex `i` to its target, through its intersection vertex.
     fn boundary_walk(&self, i: usize) -> Vec<Point> {
-        walk_indices(self, i).into_iter().map(|j| self.ring[j]).collect()
+        walk_indices(self, i)
+            .into_iter()
+            .map(|j| self.ring[j])
+            .collect()
     }
 }
 
@@ -121,9 +153,22 @@ pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
 }
 
 fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
-    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1).map(|i| walk_indices(mm, i).into_iter().map(|j| mm.ring[j]).collect()).collect();
+    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1)
+        .map(|i| {
+            walk_indices(mm, i)
+                .into_iter()
+                .map(|j| mm.ring[j])
+                .collect()
+        })
+        .collect();
     let paths = level_timing(mm, walks);
-    PartPaths { kind: part.kind, v0: mm.ring[0], v1: mm.ring[mm.k0 + mm.k1 + 1], paths, shape: PathShape::Boundary }
+    PartPaths {
+        kind: part.kind,
+        v0: mm.ring[0],
+        v1: mm.ring[mm.k0 + mm.k1 + 1],
+        paths,
+        shape: PathShape::Boundary,
+    }
 }
 
 /// Ring indices of the boundary walk from moving vertex `i` to its target.
@@ -133,7 +178,11 @@ fn walk_indices(mm: &Matching, i: usize) -> Vec<usize> {
     let mut out = vec![i];
     let mut j = i;
     while j != target {
-        j = if mm.on_first_side(i) { (j + len - 1) % len } else { (j + 1) % len };
+        j = if mm.on_first_side(i) {
+            (j + len - 1) % len
+        } else {
+            (j + 1) % len
+        };
         out.push(j);
     }
     out
@@ -152,8 +201,13 @@ fn levels(mm: &Matching) -> Vec<f64> {
     let mut c_in: Vec<usize> = (k + 2..len).collect();
     c_in.extend([0, k + 1]);
     if let Some(tri) = Triangulation::new(&mm.ring) {
-        let (d_in, d_out) = (tri.edge_distances_from(&c_in), tri.edge_distances_from(&c_out));
-        return (0..len).map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] }).collect();
+        let (d_in, d_out) = (
+            tri.edge_distances_from(&c_in),
+            tri.edge_distances_from(&c_out),
+        );
+        return (0..len)
+            .map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] })
+            .collect();
     }
     let cum = crate::geometry::resample::cumulative_lengths(&mm.ring);
     let total = crate::geometry::polygon::ring_length(&mm.ring);
@@ -162,7 +216,11 @@ fn levels(mm: &Matching) -> Vec<f64> {
         .map(|i| {
             let d = |a: f64| (cum[i] - a).abs().min(total - (cum[i] - a).abs());
             let v = d(s0).min(d(s1));
-            if i <= k + 1 { v } else { -v }
+            if i <= k + 1 {
+                v
+            } else {
+                -v
+            }
         })
         .collect()
 }
@@ -207,7 +265,10 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
                 .unwrap_or_else(|| mm.boundary_walk(i))
         })
         .collect();
-    let lens: Vec<f64> = walks.iter().map(|w| crate::geometry::polygon::chain_length(w)).collect();
+    let lens: Vec<f64> = walks
+        .iter()
+        .map(|w| crate::geometry::polygon::chain_length(w))
+        .collect();
     // Running maximum outwards from each intersection vertex.
     let mut lam = lens.clone();
     for i in 1..mm.k0 {
@@ -229,7 +290,13 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
             VertexPath::new(w, &[(0.0, 0.0), (u0, 0.0), (u1, 1.0), (1.0, 1.0)])
         })
         .collect();
-    PartPaths { kind: part.kind, v0: mm.ring[0], v1: mm.ring[k + 1], paths, shape: PathShape::Taut }
+    PartPaths {
+        kind: part.kind,
+        v0: mm.ring[0],
+        v1: mm.ring[k + 1],
+        paths,
+        shape: PathShape::Taut,
+    }
 }
 
 #[cfg(test)]
@@ -248,8 +315,14 @@ mod tests {
             c_out.push(Point::new(4.0, h * k as f64 / n_out_side as f64));
         }
         c_out.push(Point::new(4.0, 0.0));
-        let c_in = (0..=n_in + 1).map(|j| Point::new(4.0 * j as f64 / (n_in + 1) as f64, 0.0)).collect();
-        Part { kind: PartKind::Absorbed, c_out, c_in }
+        let c_in = (0..=n_in + 1)
+            .map(|j| Point::new(4.0 * j as f64 / (n_in + 1) as f64, 0.0))
+            .collect();
+        Part {
+            kind: PartKind::Absorbed,
+            c_out,
+            c_in,
+        }
     }
 
     fn ends(p: &PartPaths) -> Vec<Point> {
@@ -309,7 +382,11 @@ mod tests {
     #[test]
     fn taut_paths_cross_a_wide_part_straight() {
         let part = part(2, 4);
-        let p = perimeter(&part, crate::distance::split_by_count(&part), PathShape::Taut);
+        let p = perimeter(
+            &part,
+            crate::distance::split_by_count(&part),
+            PathShape::Taut,
+        );
         for path in &p.paths {
             assert_eq!(path.points().len(), 2, "{:?}", path.points());
         }

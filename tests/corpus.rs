@@ -1,0 +1,95 @@
+//! The corpus pairs: the paper's case (pairs whose `needs` is empty) must meet the quality
+//! measures on every keyframe; every other pair must morph or fail with a clear error.
+
+mod common;
+
+use svgmorph::quality::{frames_at, summarize};
+use svgmorph::timeline::{key_times, Easing};
+
+/// The keyframes `svgmorph A B -o anim.svg` writes by default, plus a fine uniform sampling.
+fn instants() -> Vec<f64> {
+    let mut ts: Vec<f64> = key_times(30)
+        .into_iter()
+        .map(|x| Easing::EaseInOut.apply(x))
+        .collect();
+    ts.extend((1..60).map(|i| i as f64 / 60.0));
+    ts.sort_by(f64::total_cmp);
+    ts.dedup();
+    ts
+}
+
+#[test]
+fn paper_case_pairs_meet_the_quality_measures() {
+    let pairs: Vec<_> = common::pairs()
+        .into_iter()
+        .filter(|p| p.needs.is_empty())
+        .collect();
+    assert_eq!(
+        pairs.len(),
+        6,
+        "pairs.json changed: expected six pairs without needs"
+    );
+    let mut failures = Vec::new();
+    for pair in &pairs {
+        let (m, ..) = common::morph(pair).unwrap_or_else(|e| panic!("{}: {e}", pair.name()));
+        let fs = frames_at(&m, &instants());
+        let s = summarize(&m, &fs);
+        let mut bad = Vec::new();
+        if s.start_error > 0.005 {
+            bad.push(format!(
+                "t=0 differs from the source by {:.4}",
+                s.start_error
+            ));
+        }
+        if s.end_error > 0.005 {
+            bad.push(format!(
+                "t=1 differs from the destination by {:.4}",
+                s.end_error
+            ));
+        }
+        if !s.constant_structure {
+            bad.push("vertex count changes".into());
+        }
+        let crossing: Vec<String> = fs
+            .iter()
+            .filter(|f| f.crossings > 0)
+            .map(|f| format!("{:.3}", f.t))
+            .collect();
+        if !crossing.is_empty() {
+            bad.push(format!("self-intersecting at t = {}", crossing.join(", ")));
+        }
+        if s.min_core_coverage < 0.99 {
+            bad.push(format!("core coverage falls to {:.4}", s.min_core_coverage));
+        }
+        if !bad.is_empty() {
+            failures.push(format!("{}: {}", pair.name(), bad.join("; ")));
+        }
+    }
+    assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
+
+#[test]
+fn other_pairs_morph_exactly_or_fail_with_a_message() {
+    for pair in common::pairs().into_iter().filter(|p| !p.needs.is_empty()) {
+        match common::morph(&pair) {
+            Ok((m, ..)) => {
+                let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
+                assert!(s.constant_structure, "{}", pair.name());
+                assert!(
+                    s.start_error < 0.005 && s.end_error < 0.005,
+                    "{}: {s:?}",
+                    pair.name()
+                );
+            }
+            Err(e) => {
+                // The command line names the files; tests/cli.rs checks that.
+                let msg = e.to_string();
+                assert!(
+                    !msg.is_empty() && !msg.contains('\n'),
+                    "{}: {msg:?}",
+                    pair.name()
+                );
+            }
+        }
+    }
+}
