@@ -16,7 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         args.drain(..2);
     }
-    if args.len() < 3 || args.len() % 2 == 0 {
+    if args.len() < 3 || args.len().is_multiple_of(2) {
         return Err("usage: filmstrip OUT.png A.svg B.svg [A2.svg B2.svg ...]".into());
     }
     let cell = 160;

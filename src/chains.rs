@@ -87,24 +87,37 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
             ov.core.len()
         )));
     }
-    if ov.core[0].len() > 1 || ov.absorbed.iter().chain(&ov.grown).any(|s| s.len() > 1) {
+    let core = &ov.core[0][0];
+    // Every edge of every part outline (holes included), by owner.
+    let all: Vec<&Vec<Ring>> = ov.absorbed.iter().chain(ov.grown.iter()).collect();
+    let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
+    for (i, shape) in all.iter().enumerate() {
+        for ring in shape.iter() {
+            for j in 0..ring.len() {
+                owner.insert(edge_key(ring[j], ring[(j + 1) % ring.len()]), i);
+            }
+        }
+    }
+    let first = owner.get(&edge_key(core[0], core[1 % core.len()]));
+    if first.is_some()
+        && (0..core.len())
+            .all(|i| owner.get(&edge_key(core[i], core[(i + 1) % core.len()])) == first)
+    {
+        return Err(Error::NoCrossing(
+            "one shape lies inside the other without their outlines crossing".into(),
+        ));
+    }
+    if ov.core[0].len() > 1 || all.iter().any(|s| s.len() > 1) {
         return Err(Error::Unsupported(
             "shapes with holes are not supported yet".into(),
         ));
     }
-    let core = &ov.core[0][0];
     let rings: Vec<(PartKind, &Ring)> = ov
         .absorbed
         .iter()
         .map(|s| (PartKind::Absorbed, &s[0]))
         .chain(ov.grown.iter().map(|s| (PartKind::Grown, &s[0])))
         .collect();
-    let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
-    for (i, (_, ring)) in rings.iter().enumerate() {
-        for j in 0..ring.len() {
-            owner.insert(edge_key(ring[j], ring[(j + 1) % ring.len()]), i);
-        }
-    }
     let n = core.len();
     let label: Vec<Option<usize>> = (0..n)
         .map(|i| owner.get(&edge_key(core[i], core[(i + 1) % n])).copied())

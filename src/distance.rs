@@ -62,25 +62,27 @@ pub fn split_by_geodesic(part: &Part) -> Split {
     let out_ids: Vec<usize> = (0..=i1).collect();
     let mut in_ids: Vec<usize> = (i1 + 1..ring.len()).collect();
     in_ids.extend([0, i1]);
-    let (d_in, d_out) = (
-        tri.edge_distances_from(&in_ids),
-        tri.edge_distances_from(&out_ids),
-    );
+    let (d_in, d_out) = (tri.distances_from(&in_ids), tri.distances_from(&out_ids));
     // C_in vertex j (1..=n) sits at ring index i1 + (n + 1 - j).
     let out = deepest(&(1..=m).map(|k| d_in[k]).collect::<Vec<_>>());
     let inner = deepest(&(1..=n).map(|j| d_out[i1 + n + 1 - j]).collect::<Vec<_>>());
     Split { out, inner }
 }
 
-/// 1-based position of the largest value, the middle of the first plateau of it; 0 if empty.
+/// Depths within this share of the deepest count as equally deep (distances along a
+/// triangulation are a few per cent long, so a broad maximum is flat within that).
+const DEPTH_TOLERANCE: f64 = 0.03;
+
+/// 1-based position of the deepest value: the middle of the stretch from the first to the last
+/// value within [`DEPTH_TOLERANCE`] of the largest; 0 if empty.
 fn deepest(v: &[f64]) -> usize {
     let Some(max) = v.iter().copied().reduce(f64::max) else {
         return 0;
     };
-    let tol = 1e-6 * max.abs().max(1e-12);
-    let first = v.iter().position(|&x| x >= max - tol).unwrap_or(0);
-    let run = v[first..].iter().take_while(|&&x| x >= max - tol).count();
-    first + (run - 1) / 2 + 1
+    let floor = max - DEPTH_TOLERANCE * max.abs();
+    let first = v.iter().position(|&x| x >= floor).unwrap_or(0);
+    let last = v.iter().rposition(|&x| x >= floor).unwrap_or(first);
+    (first + last) / 2 + 1
 }
 
 #[cfg(test)]

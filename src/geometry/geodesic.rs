@@ -48,10 +48,8 @@ impl Triangulation {
         }
         let mut edges = std::collections::HashMap::with_capacity(tris.len() * 3);
         let mut nbr = vec![[NONE; 3]; tris.len()];
-        let mut around = vec![Vec::new(); ring.len()];
         for (ti, t) in tris.iter().enumerate() {
             for e in 0..3 {
-                around[t[e]].push(ti);
                 let (a, b) = (t[e], t[(e + 1) % 3]);
                 if let Some((tj, ej)) = edges.remove(&(b, a)) {
                     nbr[ti][e] = tj;
@@ -60,6 +58,13 @@ impl Triangulation {
                 } else {
                     edges.insert((a, b), (ti, e));
                 }
+            }
+        }
+        delaunay_flips(ring, &mut tris, &mut nbr);
+        let mut around = vec![Vec::new(); ring.len()];
+        for (ti, t) in tris.iter().enumerate() {
+            for &v in t {
+                around[v].push(ti);
             }
         }
         Some(Triangulation {
@@ -113,8 +118,13 @@ impl Triangulation {
 
     /// Funnel algorithm between two triangulated vertices.
     fn funnel(&self, a: usize, b: usize) -> Option<Vec<Point>> {
-        let sleeve = self.sleeve(a, b)?;
-        let mut portals: Vec<(Point, Point)> = vec![(self.pts[a], self.pts[a])];
+        let sleeve = self.sleeve(&self.around[a], |t| self.tris[t].contains(&b))?;
+        self.pull(self.pts[a], self.pts[b], &sleeve)
+    }
+
+    /// String-pulls from `p` in the sleeve's first triangle to `q` in its last.
+    fn pull(&self, p: Point, q: Point, sleeve: &[usize]) -> Option<Vec<Point>> {
+        let mut portals: Vec<(Point, Point)> = vec![(p, p)];
         for w in sleeve.windows(2) {
             let t = self.tris[w[0]];
             let e = (0..3).find(|&e| self.nbr[w[0]][e] == w[1])?;
@@ -122,21 +132,22 @@ impl Triangulation {
             // right, t[e+1] on the left.
             portals.push((self.pts[t[(e + 1) % 3]], self.pts[t[e]]));
         }
-        portals.push((self.pts[b], self.pts[b]));
+        portals.push((q, q));
         Some(string_pull(&portals))
     }
 
-    /// Triangles from one around `a` to one around `b`, by breadth-first search of the dual tree.
-    fn sleeve(&self, a: usize, b: usize) -> Option<Vec<usize>> {
+    /// Triangles from one of `starts` to the first that `goal` accepts, by breadth-first search
+    /// of the dual tree.
+    fn sleeve(&self, starts: &[usize], goal: impl Fn(usize) -> bool) -> Option<Vec<usize>> {
         let mut prev = vec![NONE; self.tris.len()];
         let mut seen = vec![false; self.tris.len()];
         let mut queue = VecDeque::new();
-        for &t in &self.around[a] {
+        for &t in starts {
             seen[t] = true;
             queue.push_back(t);
         }
         while let Some(t) = queue.pop_front() {
-            if self.tris[t].contains(&b) {
+            if goal(t) {
                 let mut out = vec![t];
                 let mut c = t;
                 while prev[c] != NONE {
@@ -157,50 +168,184 @@ impl Triangulation {
         None
     }
 
-    /// Distances from vertex `src` to every vertex along triangulation edges (Dijkstra): an
-    /// upper bound of the geodesic distance, close to it on fine triangulations.
-    pub fn edge_distances(&self, src: usize) -> Vec<f64> {
-        self.edge_distances_from(&[src])
+    /// The triangle that contains `p` (its boundary included, within rounding), if any.
+    pub fn locate(&self, p: Point) -> Option<usize> {
+        let mut best: Option<(f64, usize)> = None;
+        for (i, t) in self.tris.iter().enumerate() {
+            let [a, b, c] = t.map(|v| self.pts[v]);
+            let area = cross(a, b, c).max(1e-300);
+            let w = cross(a, b, p).min(cross(b, c, p)).min(cross(c, a, p)) / area;
+            if w >= -1e-6 && best.is_none_or(|(bw, _)| w > bw) {
+                best = Some((w, i));
+            }
+        }
+        best.map(|(_, i)| i)
     }
 
-    /// Like [`Self::edge_distances`], from the nearest of several sources.
-    pub fn edge_distances_from(&self, sources: &[usize]) -> Vec<f64> {
+    /// The shortest path inside the polygon between two points in it.
+    pub fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
+        let (tp, tq) = (self.locate(p)?, self.locate(q)?);
+        let sleeve = self.sleeve(&[tp], |t| t == tq)?;
+        let mut path = self.pull(p, q, &sleeve)?;
+        path.dedup();
+        Some(path)
+    }
+
+    /// Distances inside the polygon from vertex `src` to every vertex: an upper bound of the
+    /// geodesic distance, exact where the straight line is visible (see [`Self::distances_from`]).
+    pub fn distances(&self, src: usize) -> Vec<f64> {
+        self.distances_from(&[src])
+    }
+
+    /// Like [`Self::distances`], from the nearest of several sources.
+    ///
+    /// A Dijkstra over vertices whose updates also go across triangles (the fast-marching
+    /// update of Kimmel and Sethian): where a straight line from the wave's virtual source
+    /// crosses a triangle's edge, the distance is that straight line, so thin triangles do not
+    /// force the distance to zigzag along their edges.
+    pub fn distances_from(&self, sources: &[usize]) -> Vec<f64> {
         let n = self.pts.len();
-        let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for t in &self.tris {
-            for e in 0..3 {
-                adj[t[e]].push(t[(e + 1) % 3]);
-                adj[t[(e + 1) % 3]].push(t[e]);
-            }
-        }
-        // Dropped collinear vertices hang on their ring neighbours.
-        for i in 0..n {
-            if self.around[i].is_empty() {
-                let (p, q) = ((i + n - 1) % n, (i + 1) % n);
-                adj[i].extend([p, q]);
-                adj[p].push(i);
-                adj[q].push(i);
-            }
-        }
         let mut dist = vec![f64::INFINITY; n];
+        let mut done = vec![false; n];
         let mut heap = BinaryHeap::new();
         for &src in sources {
             dist[src] = 0.0;
             heap.push(Node(0.0, src));
         }
         while let Some(Node(d, v)) = heap.pop() {
-            if d > dist[v] {
+            if done[v] || d > dist[v] {
                 continue;
             }
-            for &w in &adj[v] {
-                let nd = d + self.pts[v].distance(self.pts[w]);
+            done[v] = true;
+            let relax = |w: usize, nd: f64, heap: &mut BinaryHeap<Node>, dist: &mut Vec<f64>| {
                 if nd < dist[w] {
                     dist[w] = nd;
                     heap.push(Node(nd, w));
                 }
+            };
+            if self.around[v].is_empty() {
+                // A vertex earcut dropped as collinear hangs on its ring neighbours.
+                for w in [(v + n - 1) % n, (v + 1) % n] {
+                    relax(
+                        w,
+                        d + self.pts[v].distance(self.pts[w]),
+                        &mut heap,
+                        &mut dist,
+                    );
+                }
+                continue;
+            }
+            for &t in &self.around[v] {
+                let tri = self.tris[t];
+                let k = (0..3).find(|&k| tri[k] == v).unwrap_or(0);
+                let (x, y) = (tri[(k + 1) % 3], tri[(k + 2) % 3]);
+                for (a, b) in [(x, y), (y, x)] {
+                    let mut nd = d + self.pts[v].distance(self.pts[b]);
+                    if done[a] {
+                        nd = nd.min(across(self.pts[v], d, self.pts[a], dist[a], self.pts[b]));
+                    }
+                    relax(b, nd, &mut heap, &mut dist);
+                }
+            }
+            // Dropped neighbours on the ring get their distance from here too.
+            for w in [(v + n - 1) % n, (v + 1) % n] {
+                if self.around[w].is_empty() {
+                    relax(
+                        w,
+                        d + self.pts[v].distance(self.pts[w]),
+                        &mut heap,
+                        &mut dist,
+                    );
+                }
             }
         }
         dist
+    }
+}
+
+/// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
+/// straight line from the virtual source that is da from a and db from b, on the far side of
+/// a–b from c, when that line crosses a–b; otherwise along an edge.
+fn across(a: Point, da: f64, b: Point, db: f64, c: Point) -> f64 {
+    let along = (da + a.distance(c)).min(db + b.distance(c));
+    let l = a.distance(b);
+    if l == 0.0 {
+        return along;
+    }
+    let ex = (b - a) / l;
+    let ey = kurbo::Vec2::new(-ex.y, ex.x);
+    // c's side of a–b is taken as positive.
+    let (cx, cy) = ((c - a).dot(ex), (c - a).dot(ey).abs());
+    let x = (da * da - db * db + l * l) / (2.0 * l);
+    let h2 = da * da - x * x;
+    if h2 < 0.0 || cy <= 0.0 {
+        return along;
+    }
+    let h = h2.sqrt();
+    let x0 = x + (cx - x) * h / (cy + h);
+    if (0.0..=l).contains(&x0) {
+        ((cx - x).powi(2) + (cy + h).powi(2)).sqrt().min(along)
+    } else {
+        along
+    }
+}
+
+/// Whether `d` lies strictly inside the circumcircle of the counter-clockwise triangle (a, b, c).
+fn in_circle(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let (ax, ay) = (a.x - d.x, a.y - d.y);
+    let (bx, by) = (b.x - d.x, b.y - d.y);
+    let (cx, cy) = (c.x - d.x, c.y - d.y);
+    let det = (ax * ax + ay * ay) * (bx * cy - cx * by) - (bx * bx + by * by) * (ax * cy - cx * ay)
+        + (cx * cx + cy * cy) * (ax * by - bx * ay);
+    let scale = (ax * ax + ay * ay)
+        .max(bx * bx + by * by)
+        .max(cx * cx + cy * cy);
+    det > 1e-9 * scale * scale
+}
+
+/// Lawson's edge flips towards the constrained Delaunay triangulation: earcut's fans of thin
+/// triangles make distances along edges zigzag; Delaunay triangles keep them within a few per
+/// cent of the geodesic. Boundary edges are never flipped.
+fn delaunay_flips(pts: &[Point], tris: &mut [[usize; 3]], nbr: &mut [[usize; 3]]) {
+    let mut stack: Vec<(usize, usize)> = (0..tris.len())
+        .flat_map(|t| (0..3).map(move |e| (t, e)))
+        .collect();
+    let mut budget = 20 * tris.len() + 100;
+    while let Some((t, e)) = stack.pop() {
+        let u = nbr[t][e];
+        if u == NONE || budget == 0 {
+            continue;
+        }
+        let [p, q, r] = [tris[t][e], tris[t][(e + 1) % 3], tris[t][(e + 2) % 3]];
+        let Some(f) = (0..3).find(|&f| tris[u][f] == q && tris[u][(f + 1) % 3] == p) else {
+            continue;
+        };
+        let s = tris[u][(f + 2) % 3];
+        if !in_circle(pts[p], pts[q], pts[r], pts[s]) {
+            continue;
+        }
+        // Only a convex quad can be flipped: p and q on opposite sides of r–s.
+        let (cp, cq) = (cross(pts[r], pts[s], pts[p]), cross(pts[r], pts[s], pts[q]));
+        if !(cp < 0.0 && cq > 0.0 || cp > 0.0 && cq < 0.0) {
+            continue;
+        }
+        budget -= 1;
+        let (a, b) = (nbr[t][(e + 1) % 3], nbr[t][(e + 2) % 3]); // across q–r, r–p
+        let (c, d) = (nbr[u][(f + 1) % 3], nbr[u][(f + 2) % 3]); // across p–s, s–q
+        tris[t] = [p, s, r];
+        nbr[t] = [c, u, b];
+        tris[u] = [s, q, r];
+        nbr[u] = [d, a, t];
+        for (x, old, new) in [(a, t, u), (c, u, t)] {
+            if x != NONE {
+                for k in 0..3 {
+                    if nbr[x][k] == old {
+                        nbr[x][k] = new;
+                    }
+                }
+            }
+        }
+        stack.extend([(t, 0), (t, 2), (u, 0), (u, 1)]);
     }
 }
 
@@ -322,11 +467,48 @@ mod tests {
     }
 
     #[test]
-    fn edge_distances_bound_the_geodesic() {
+    fn distances_bound_the_geodesic() {
         let t = Triangulation::new(&u_shape()).unwrap();
-        let d = t.edge_distances(2);
+        let d = t.distances(2);
         let geo = chain_length(&t.shortest_path(2, 7).unwrap());
         assert!(d[7] >= geo - 1e-9);
         assert_eq!(d[2], 0.0);
+    }
+}
+
+#[cfg(test)]
+mod delaunay_tests {
+    use super::*;
+
+    #[test]
+    fn flips_keep_the_area_and_straighten_distances() {
+        // A long resampled rectangle: earcut cuts it into slivers, Delaunay into fair triangles.
+        let mut ring = Vec::new();
+        for i in 0..100 {
+            ring.push(Point::new(i as f64, 0.0));
+        }
+        for i in 0..20 {
+            ring.push(Point::new(100.0, i as f64));
+        }
+        for i in 0..100 {
+            ring.push(Point::new(100.0 - i as f64, 20.0));
+        }
+        for i in 0..20 {
+            ring.push(Point::new(0.0, 20.0 - i as f64));
+        }
+        let t = Triangulation::new(&ring).unwrap();
+        let area: f64 = t
+            .tris
+            .iter()
+            .map(|x| 0.5 * cross(ring[x[0]], ring[x[1]], ring[x[2]]))
+            .sum();
+        assert!((area - 2000.0).abs() < 1e-6);
+        assert!(t
+            .tris
+            .iter()
+            .all(|x| cross(ring[x[0]], ring[x[1]], ring[x[2]]) > 0.0));
+        // From (30, 0) across to (70, 20): the segment is √2000 ≈ 44.7 long.
+        let d = t.distances(30)[100 + 20 + 30];
+        assert!(d < 1.08 * 2000f64.sqrt(), "{d}");
     }
 }

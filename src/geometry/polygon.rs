@@ -139,7 +139,7 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<((usize, usize), (usize, usize))> {
             if b1.x.min(b2.x) > max_x {
                 break;
             }
-            if ra == rb && (ia + 1) % na == ib || (ib + 1) % na == ia && ra == rb {
+            if ra == rb && ((ia + 1) % na == ib || (ib + 1) % na == ia) {
                 continue;
             }
             if a1.y.max(a2.y) < b1.y.min(b2.y) || b1.y.max(b2.y) < a1.y.min(a2.y) {

@@ -94,9 +94,53 @@ pub struct PartPaths {
     pub paths: Vec<VertexPath>,
     /// The path shape used.
     pub shape: PathShape,
+    /// Moving vertices on the v_I0 side (the first `k0` of `paths`).
+    pub k0: usize,
+    /// The part's triangulation, to bend fronts inside it.
+    pub inside: Option<std::sync::Arc<crate::geometry::geodesic::Triangulation>>,
 }
 
 impl PartPaths {
+    /// Where the vertices still under way on each side wait bunched at their side's front, and
+    /// the straight line between the two fronts would leave the part (round a curl, or across
+    /// the core), the bunched vertices are spread along the shortest path between the fronts
+    /// inside the part instead.
+    fn bend_front(&self, out: &mut [Point]) {
+        let Some(tri) = &self.inside else { return };
+        let n = out.len();
+        let (i0, i1) = (self.k0, self.k0 + 1);
+        if i1 >= n || out[i0] == out[i1] {
+            return;
+        }
+        let scale = self.v0.distance(self.v1).max(out[i0].distance(out[i1]));
+        let same = |p: Point, q: Point| p.distance(q) <= 1e-9 * scale;
+        let (f0, f1) = (out[i0], out[i1]);
+        let mut a = i0;
+        while a > 1 && same(out[a - 1], f0) {
+            a -= 1;
+        }
+        let mut b = i1;
+        while b + 2 < n && same(out[b + 1], f1) {
+            b += 1;
+        }
+        if b - a < 2 {
+            return;
+        }
+        let Some(path) = tri.shortest_path_between(f0, f1) else {
+            return;
+        };
+        if path.len() <= 2 {
+            return;
+        }
+        let cum = crate::geometry::resample::cumulative_lengths(&path);
+        let len = cum[cum.len() - 1];
+        for (j, p) in out[a + 1..b].iter_mut().enumerate() {
+            *p = point_at(&path, &cum, len * (j + 1) as f64 / (b - a) as f64);
+        }
+        out[a] = f0;
+        out[b] = f1;
+    }
+
     /// The part's stretch of the morphing ring at time `t`, from v_I0 to v_I1 inclusive.
     ///
     /// A front that folds over itself across a few vertices (where paths of the two sides meet,
@@ -111,26 +155,10 @@ impl PartPaths {
         out.push(self.v0);
         out.extend(self.paths.iter().map(|p| p.at(u)));
         out.push(self.v1);
+        self.bend_front(&mut out);
         let span = (out.len() / 3).max(3);
         crate::geometry::polygon::cut_loops(&mut out, span);
         out
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn timing_holds_then_moves_then_holds() {
-        let p = VertexPath::new(
-            vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)],
-            &[(0.0, 0.0), (0.5, 0.0), (0.75, 1.0), (1.0, 1.0)],
-        );
-        assert_eq!(p.at(0.25), Point::new(0.0, 0.0));
-        assert_eq!(p.at(0.625), Point::new(5.0, 0.0));
-        assert_eq!(p.at(0.9), Point::new(10.0, 0.0));
-        assert_eq!(p.at(1.0), Point::new(10.0, 0.0));
     }
 }
 
@@ -165,4 +193,21 @@ pub fn score(paths: &PartPaths, part: &crate::chains::Part) -> f64 {
         worst = worst.max(out / area);
     }
     cross as f64 + 10.0 * worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn timing_holds_then_moves_then_holds() {
+        let p = VertexPath::new(
+            vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)],
+            &[(0.0, 0.0), (0.5, 0.0), (0.75, 1.0), (1.0, 1.0)],
+        );
+        assert_eq!(p.at(0.25), Point::new(0.0, 0.0));
+        assert_eq!(p.at(0.625), Point::new(5.0, 0.0));
+        assert_eq!(p.at(0.9), Point::new(10.0, 0.0));
+        assert_eq!(p.at(1.0), Point::new(10.0, 0.0));
+    }
 }

@@ -168,6 +168,8 @@ fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
         v1: mm.ring[mm.k0 + mm.k1 + 1],
         paths,
         shape: PathShape::Boundary,
+        k0: mm.k0,
+        inside: Triangulation::new(&mm.ring).map(std::sync::Arc::new),
     }
 }
 
@@ -201,10 +203,7 @@ fn levels(mm: &Matching) -> Vec<f64> {
     let mut c_in: Vec<usize> = (k + 2..len).collect();
     c_in.extend([0, k + 1]);
     if let Some(tri) = Triangulation::new(&mm.ring) {
-        let (d_in, d_out) = (
-            tri.edge_distances_from(&c_in),
-            tri.edge_distances_from(&c_out),
-        );
+        let (d_in, d_out) = (tri.distances_from(&c_in), tri.distances_from(&c_out));
         return (0..len)
             .map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] })
             .collect();
@@ -296,6 +295,8 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
         v1: mm.ring[k + 1],
         paths,
         shape: PathShape::Taut,
+        k0: mm.k0,
+        inside: tri.map(std::sync::Arc::new),
     }
 }
 

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Regenerates the pictures of the README from the shared corpus.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+C=../shared/corpus
+cargo run --release --quiet --example filmstrip -- docs/filmstrip.png \
+  examples/square.svg examples/square-spiral.svg \
+  examples/body.svg examples/tentacles.svg \
+  $C/phosphor/circle-fill.svg $C/phosphor/spiral-fill.svg \
+  $C/fontawesome/square.svg $C/fontawesome/plus.svg \
+  $C/fontawesome/star.svg $C/fontawesome/circle.svg \
+  $C/synthetic/disc-a.svg $C/synthetic/disc-b.svg

@@ -1,0 +1,270 @@
+//! The command line: outputs, SMIL structure, and every error path (one line naming the file,
+//! exit code 1, or 2 for usage; no output file created or clobbered).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn svgmorph(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_svgmorph"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn corpus(rel: &str) -> String {
+    common::corpus().join(rel).to_string_lossy().into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Runs a failing command with an existing output file and checks the error contract.
+fn fails_cleanly(from: &str, to: &str, code: i32, mentions: &[&str]) {
+    let dir = scratch(&format!(
+        "fail-{}",
+        Path::new(to).file_stem().unwrap().to_string_lossy()
+    ));
+    let out = dir.join("anim.svg");
+    std::fs::write(&out, "precious").unwrap();
+    let o = svgmorph(&[
+        from,
+        to,
+        "-o",
+        out.to_str().unwrap(),
+        "--frames",
+        dir.join("frames").to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{err}");
+    assert_eq!(
+        err.trim_end()
+            .lines()
+            .filter(|l| !l.contains("warning"))
+            .count(),
+        1,
+        "one line: {err}"
+    );
+    for m in mentions {
+        assert!(err.contains(m), "{err:?} should mention {m:?}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        "precious",
+        "output clobbered"
+    );
+    assert!(!dir.join("frames").exists(), "frames written on failure");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 1, "temporary files left: {leftovers:?}");
+}
+
+#[test]
+fn missing_file_is_an_io_error_naming_it() {
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        "/nonexistent/shape.svg",
+        1,
+        &["/nonexistent/shape.svg"],
+    );
+}
+
+#[test]
+fn not_svg_is_reported() {
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/not-svg.svg"),
+        1,
+        &["not-svg.svg", "not a valid SVG"],
+    );
+}
+
+#[test]
+fn empty_document_is_reported() {
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/empty.svg"),
+        1,
+        &["empty.svg", "no filled geometry"],
+    );
+}
+
+#[test]
+fn zero_area_shapes_are_reported() {
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/degenerate.svg"),
+        1,
+        &["degenerate.svg", "no filled geometry"],
+    );
+}
+
+#[test]
+fn shapes_that_do_not_overlap_are_reported_with_both_names() {
+    fails_cleanly(
+        &corpus("synthetic/disc-a.svg"),
+        &corpus("synthetic/disc-far.svg"),
+        1,
+        &["disc-a.svg", "disc-far.svg", "do not overlap"],
+    );
+}
+
+#[test]
+fn contained_shapes_are_reported() {
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/disc-big.svg"),
+        1,
+        &["disc-big.svg", "inside"],
+    );
+}
+
+#[test]
+fn usage_errors_exit_with_2() {
+    let o = svgmorph(&[
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/disc-a.svg"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = svgmorph(&[
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/disc-a.svg"),
+        "-o",
+        "-",
+        "--size",
+        "0x5",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = svgmorph(&[
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/disc-a.svg"),
+        "-o",
+        "-",
+        "--repeat",
+        "often",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+/// Splits a path's `d` into its command letters.
+fn commands(d: &str) -> String {
+    d.chars().filter(|c| c.is_ascii_alphabetic()).collect()
+}
+
+#[test]
+fn smil_keyframes_share_one_command_structure() {
+    let o = svgmorph(&[
+        &corpus("synthetic/body.svg"),
+        &corpus("synthetic/tentacles.svg"),
+        "-o",
+        "-",
+        "--keyframes",
+        "12",
+        "--repeat",
+        "indefinite",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(!text.contains("NaN") && !text.contains("inf"));
+    let doc = usvg::roxmltree::Document::parse(&text).expect("well-formed XML");
+    let root = doc.root_element();
+    assert!(root.attribute("viewBox").is_some());
+    let path = root
+        .descendants()
+        .find(|n| n.has_tag_name("path"))
+        .expect("a path");
+    let anim = path
+        .children()
+        .find(|n| n.has_tag_name("animate") && n.attribute("attributeName") == Some("d"))
+        .expect("an animate of d");
+    assert_eq!(anim.attribute("fill"), Some("freeze"));
+    assert_eq!(anim.attribute("repeatCount"), Some("indefinite"));
+    let values: Vec<&str> = anim.attribute("values").unwrap().split(';').collect();
+    let times: Vec<f64> = anim
+        .attribute("keyTimes")
+        .unwrap()
+        .split(';')
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert_eq!(values.len(), 12);
+    assert_eq!(times.len(), 12);
+    assert_eq!((times[0], times[11]), (0.0, 1.0));
+    assert!(times.windows(2).all(|w| w[1] >= w[0]));
+    let first = commands(values[0]);
+    assert!(first.starts_with('M') && first.ends_with('Z'));
+    for v in &values {
+        assert_eq!(commands(v), first, "every keyframe has the same commands");
+    }
+    assert_eq!(
+        path.attribute("d"),
+        Some(values[0]),
+        "the static d is the first keyframe"
+    );
+    // Bounded precision: no number has more decimals than the default for a 200-unit drawing.
+    for num in values[5]
+        .split(|c: char| c == ' ' || c.is_ascii_alphabetic())
+        .filter(|s| !s.is_empty())
+    {
+        let decimals = num.split_once('.').map_or(0, |(_, f)| f.len());
+        assert!(decimals <= 2, "{num}");
+    }
+}
+
+#[test]
+fn colour_animates_when_the_documents_differ() {
+    let dir = scratch("colour");
+    let red = dir.join("red.svg");
+    std::fs::write(&red, r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><rect x="60" y="60" width="80" height="80" fill="#ff0000"/></svg>"##).unwrap();
+    let out = dir.join("anim.svg");
+    let o = svgmorph(&[
+        &corpus("synthetic/square.svg"),
+        red.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains(r#"attributeName="fill""#), "{text}");
+    assert!(text.contains("#336699") && text.contains("#ff0000"));
+}
+
+#[test]
+fn frames_are_written_at_the_requested_size() {
+    let dir = scratch("frames");
+    let o = svgmorph(&[
+        &corpus("synthetic/disc-a.svg"),
+        &corpus("synthetic/disc-b.svg"),
+        "--frames",
+        dir.to_str().unwrap(),
+        "--size",
+        "64x48",
+        "--keyframes",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 4);
+    let png = resvg::tiny_skia::Pixmap::load_png(&files[2]).unwrap();
+    assert_eq!((png.width(), png.height()), (64, 48));
+    // Something is drawn: some pixel is opaque.
+    assert!(png.pixels().iter().any(|p| p.alpha() == 255));
+}
