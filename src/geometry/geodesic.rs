@@ -338,10 +338,8 @@ fn delaunay_flips(pts: &[Point], tris: &mut [[usize; 3]], nbr: &mut [[usize; 3]]
         nbr[u] = [d, a, t];
         for (x, old, new) in [(a, t, u), (c, u, t)] {
             if x != NONE {
-                for k in 0..3 {
-                    if nbr[x][k] == old {
-                        nbr[x][k] = new;
-                    }
+                for slot in nbr[x].iter_mut().filter(|s| **s == old) {
+                    *slot = new;
                 }
             }
         }
