@@ -28,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let text = std::fs::read_to_string(format!("{corpus}/pairs.json"))?;
     let json: serde_json::Value = serde_json::from_str(&text)?;
     println!(
-        "{:<44} {:>10} {:>5} {:>9} {:>9} {:>6} {:>7} {:>8} {:>8}",
+        "{:<52} {:>10} {:>5} {:>9} {:>9} {:>6} {:>7} {:>8} {:>8}",
         "pair", "category", "verts", "start_err", "end_err", "selfx", "core", "outside", "regress"
     );
     for p in json["pairs"].as_array().ok_or("no pairs")? {
@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })();
         match result {
             Ok(m) => println!(
-                "{:<44} {:>10} {:>5} {:>9.5} {:>9.5} {:>3}/{:<2} {:>7.4} {:>8.5} {:>8.5}",
+                "{:<52} {:>10} {:>5} {:>9.5} {:>9.5} {:>3}/{:<2} {:>7.4} {:>8.5} {:>8.5}",
                 name,
                 p["category"].as_str().unwrap_or(""),
                 m.vertices,
@@ -67,7 +67,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 m.max_regression
             ),
             Err(e) => println!(
-                "{:<44} {:>10} error: {e}",
+                "{:<52} {:>10} error: {e}",
                 name,
                 p["category"].as_str().unwrap_or("")
             ),
