@@ -9,7 +9,7 @@
 //! 2. [`overlap`]: core and parts (i_overlay).
 //! 3. [`geometry::resample`]: equidistant resampling of every chain.
 //! 4. [`chains`], [`distance`]: C_in / C_out, intersection vertices, topological distance.
-//! 5. [`paths`]: vertex paths (Perimeter growing).
+//! 5. [`paths`]: vertex paths (Perimeter, Midpoint and Projection growing; `auto` per part).
 //! 6. [`merge`]: one ring with a path per moving vertex.
 //! 7. [`timeline`]: easing and keyframes.
 //! 8. [`output`]: animated SVG (SMIL) and PNG frames (resvg).
@@ -40,5 +40,5 @@ pub mod timeline;
 
 pub use error::{Error, Result};
 pub use morph::{Density, Morph, Options};
-pub use paths::PathShape;
+pub use paths::{Method, PathShape};
 pub use timeline::Easing;

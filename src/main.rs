@@ -4,7 +4,7 @@ use clap::Parser;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use svgmorph::output::{self, frames, smil};
-use svgmorph::{input, Density, Easing, Error, Morph, Options, PathShape};
+use svgmorph::{input, Density, Easing, Error, Method, Morph, Options, PathShape};
 
 /// Morph one SVG shape into another the way things grow: the overlap is the core, the source's
 /// other parts are absorbed into it and the destination's grow out of it.
@@ -42,6 +42,12 @@ struct Args {
     /// Wall time to morph time: linear, ease-in, ease-out or ease-in-out.
     #[arg(long, default_value = "ease-in-out")]
     easing: Easing,
+    /// Path method: perimeter, midpoint, projection, or auto (per part, by the quality measures).
+    #[arg(long, default_value = "auto")]
+    method: Method,
+    /// Print, per part, its size, depth, the method chosen and the scores behind the choice.
+    #[arg(long)]
+    explain: bool,
     /// How Perimeter paths run: boundary (the paper), taut (pulled tight inside the part) or auto.
     #[arg(long, value_name = "SHAPE", default_value = "auto", value_parser = parse_shape)]
     paths: PathShape,
@@ -132,10 +138,14 @@ fn run(args: &Args) -> Result<(), Error> {
         &b.region,
         &Options {
             density,
+            method: args.method,
             shape: args.paths,
         },
     )
     .map_err(|e| name_pair(e, args))?;
+    if args.explain {
+        explain(&morph);
+    }
     let fills = (a.fill, b.fill);
     let decimals = args.precision.map_or_else(
         || output::default_decimals(view_box.width().max(view_box.height())),
@@ -182,6 +192,47 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+/// Prints why each part got its method, to standard error.
+fn explain(morph: &Morph) {
+    use svgmorph::chains::PartKind;
+    eprintln!(
+        "svgmorph: {} parts, {} vertices",
+        morph.parts.len(),
+        morph.vertex_count()
+    );
+    for (i, (part, c)) in morph.layout.parts.iter().zip(&morph.choices).enumerate() {
+        let kind = match part.kind {
+            PartKind::Absorbed => "absorbed",
+            PartKind::Grown => "grown",
+        };
+        let scores: Vec<String> = c
+            .scores
+            .iter()
+            .map(|(u, s)| {
+                if s.is_nan() {
+                    format!("{u}")
+                } else {
+                    format!("{u} {s:.4}")
+                }
+            })
+            .collect();
+        let why = if c.scores.len() > 1 {
+            "the lowest score"
+        } else {
+            "as asked"
+        };
+        eprintln!(
+            "part {i}: {kind}, area {:.1}, C_out {} / C_in {} vertices, d_max {:.2}: {} ({why}; {})",
+            c.area,
+            part.c_out.len(),
+            part.c_in.len(),
+            c.depth,
+            c.used,
+            scores.join(", ")
+        );
+    }
 }
 
 /// Errors about the pair (not one file) name both files.

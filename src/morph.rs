@@ -1,14 +1,14 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
+use crate::chains::Part;
 use crate::chains::{self, Border, Layout};
-use crate::distance;
 use crate::error::{Error, Result};
 use crate::geometry::polygon::ring_length;
 use crate::geometry::resample::resample_chain;
 use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap, Overlap};
-use crate::paths::{self, PartPaths, PathShape};
+use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
@@ -18,6 +18,8 @@ pub const DEFAULT_POINTS: usize = 500;
 pub struct Options {
     /// Resampling density: a spacing in user units, or a target vertex count.
     pub density: Density,
+    /// The path method for every part (see [`Morph::with_methods`] to choose per part).
+    pub method: Method,
     /// How Perimeter paths run.
     pub shape: PathShape,
 }
@@ -26,6 +28,7 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             density: Density::Points(DEFAULT_POINTS),
+            method: Method::Auto,
             shape: PathShape::Auto,
         }
     }
@@ -53,21 +56,35 @@ pub struct Morph {
     pub layout: Layout,
     /// Paths of every part, indexed like `layout.parts`.
     pub parts: Vec<PartPaths>,
+    /// How each part's paths were chosen, indexed like `layout.parts`.
+    pub choices: Vec<Choice>,
     tracks: Vec<Track>,
 }
 
 impl Morph {
     /// Builds the morph of `a` into `b`.
     pub fn new(a: &Region, b: &Region, options: &Options) -> Result<Morph> {
+        Morph::with_methods(a, b, options, |_, _| options.method)
+    }
+
+    /// Builds the morph of `a` into `b`, asking `choose` for the method of each part (given
+    /// its index and its resampled chains).
+    pub fn with_methods(
+        a: &Region,
+        b: &Region,
+        options: &Options,
+        choose: impl Fn(usize, &Part) -> Method,
+    ) -> Result<Morph> {
         let ov = overlap(a, b);
         let mut layout = chains::layout(&ov)?;
         let spacing = spacing(a, b, options.density)?;
         resample(&mut layout, spacing);
-        let parts: Vec<PartPaths> = layout
+        let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
             .parts
             .iter()
-            .map(|p| paths::perimeter(p, distance::split_by_geodesic(p), options.shape))
-            .collect();
+            .enumerate()
+            .map(|(i, p)| paths::build(p, choose(i, p), options.shape))
+            .unzip();
         let tracks = merge::merge(&layout, &parts);
         Ok(Morph {
             a: a.clone(),
@@ -75,6 +92,7 @@ impl Morph {
             overlap: ov,
             layout,
             parts,
+            choices,
             tracks,
         })
     }

@@ -5,13 +5,73 @@
 //! at each u. u is the part's own progress of absorption: an absorbed part runs u = t, a grown
 //! part u = 1 − t (growing is absorbing played backwards).
 
+pub mod auto;
+pub mod midpoint;
 pub mod perimeter;
+pub mod projection;
 
 use crate::chains::PartKind;
 use crate::geometry::resample::{cumulative_lengths, point_at};
 use crate::geometry::Point;
 
+pub use auto::{build, Choice};
+pub use midpoint::midpoint;
 pub use perimeter::perimeter;
+pub use projection::projection;
+
+/// The paper's three ways to give vertices paths, and the automatic choice between them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Along the part's perimeter (best for curled and spiral parts).
+    Perimeter,
+    /// Through the midpoints of vertex pairs of equal level (the part's spine).
+    Midpoint,
+    /// By orthogonal projection onto the base line (best for convex parts).
+    Projection,
+    /// Per part, the method that scores best on the quality measures.
+    #[default]
+    Auto,
+}
+
+impl std::str::FromStr for Method {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "perimeter" => Ok(Method::Perimeter),
+            "midpoint" => Ok(Method::Midpoint),
+            "projection" => Ok(Method::Projection),
+            "auto" => Ok(Method::Auto),
+            _ => Err(format!(
+                "unknown method '{s}' (perimeter, midpoint, projection, auto)"
+            )),
+        }
+    }
+}
+
+/// The concrete rule a part's paths were built with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Used {
+    /// Perimeter growing with this path shape (never `Auto`).
+    Perimeter(PathShape),
+    /// Midpoint growing.
+    Midpoint,
+    /// Projection growing in this variant.
+    Projection(projection::Variant),
+}
+
+impl std::fmt::Display for Used {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Used::Perimeter(PathShape::Boundary) => write!(f, "perimeter (along the boundary)"),
+            Used::Perimeter(_) => write!(f, "perimeter (taut)"),
+            Used::Midpoint => write!(f, "midpoint"),
+            Used::Projection(projection::Variant::Direct) => write!(f, "projection (direct)"),
+            Used::Projection(projection::Variant::ThroughBase) => {
+                write!(f, "projection (through the base line)")
+            }
+        }
+    }
+}
 
 /// How Perimeter paths run between a vertex's start and its end.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -92,8 +152,8 @@ pub struct PartPaths {
     pub v1: Point,
     /// One path per moving vertex.
     pub paths: Vec<VertexPath>,
-    /// The path shape used.
-    pub shape: PathShape,
+    /// The rule the paths were built with.
+    pub used: Used,
     /// Moving vertices on the v_I0 side (the first `k0` of `paths`).
     pub k0: usize,
     /// The part's triangulation, to bend fronts inside it.
@@ -155,44 +215,14 @@ impl PartPaths {
         out.push(self.v0);
         out.extend(self.paths.iter().map(|p| p.at(u)));
         out.push(self.v1);
-        self.bend_front(&mut out);
-        let span = (out.len() / 3).max(3);
-        crate::geometry::polygon::cut_loops(&mut out, span);
+        // The end frames are exact by construction; only in-betweens are mended.
+        if u > 0.0 && u < 1.0 {
+            self.bend_front(&mut out);
+            let span = (out.len() / 3).max(3);
+            crate::geometry::polygon::cut_loops(&mut out, span);
+        }
         out
     }
-}
-
-/// A part's score for choosing between path shapes: crossings of the part's outline at ten
-/// instants, plus ten times the largest share of its area that leaves the part (a bite into the
-/// core, or a bulge out of A ∪ B). Lower is better.
-pub fn score(paths: &PartPaths, part: &crate::chains::Part) -> f64 {
-    use crate::geometry::polygon::crossings;
-    use i_overlay::core::overlay_rule::OverlayRule;
-    let outline = crate::distance::part_ring(part);
-    let area = crate::geometry::polygon::signed_area(&outline)
-        .abs()
-        .max(1e-12);
-    let region = vec![vec![outline]];
-    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
-        .iter()
-        .rev()
-        .copied()
-        .collect();
-    let mut cross = 0usize;
-    let mut worst: f64 = 0.0;
-    for s in 0..10 {
-        let u = 0.05 + 0.1 * s as f64;
-        let t = match paths.kind {
-            PartKind::Absorbed => u,
-            PartKind::Grown => 1.0 - u,
-        };
-        let mut ring = paths.section_at(t);
-        ring.extend(&back);
-        cross += crossings(std::slice::from_ref(&ring));
-        let out = crate::overlap::boolean_area(&vec![vec![ring]], &region, OverlayRule::Difference);
-        worst = worst.max(out / area);
-    }
-    cross as f64 + 10.0 * worst
 }
 
 #[cfg(test)]

@@ -121,7 +121,7 @@ impl Matching {
     }
 
     /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
-    fn on_first_side(&self, i: usize) -> bool {
+    pub(crate) fn on_first_side(&self, i: usize) -> bool {
         i <= self.k0
     }
 
@@ -134,21 +134,13 @@ impl Matching {
     }
 }
 
-/// Perimeter paths for one resampled part.
+/// Perimeter paths for one resampled part. `PathShape::Auto` scores both shapes and keeps the
+/// better (see [`super::auto`]).
 pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
     match shape {
         PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
         PathShape::Taut => taut_paths(part, &Matching::new(part, split)),
-        PathShape::Auto => {
-            let mm = Matching::new(part, split);
-            let b = boundary_paths(part, &mm);
-            let t = taut_paths(part, &mm);
-            if super::score(&t, part) <= super::score(&b, part) {
-                t
-            } else {
-                b
-            }
-        }
+        PathShape::Auto => super::auto::build(part, super::Method::Perimeter, PathShape::Auto).0,
     }
 }
 
@@ -167,7 +159,7 @@ fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
         v0: mm.ring[0],
         v1: mm.ring[mm.k0 + mm.k1 + 1],
         paths,
-        shape: PathShape::Boundary,
+        used: super::Used::Perimeter(PathShape::Boundary),
         k0: mm.k0,
         inside: Triangulation::new(&mm.ring).map(std::sync::Arc::new),
     }
@@ -196,7 +188,7 @@ fn walk_indices(mm: &Matching, i: usize) -> Vec<usize> {
 /// both walls of a curled arm or of a channel keep level with each other, whatever their
 /// lengths. By ring arc length from the nearer intersection vertex if the part cannot be
 /// triangulated.
-fn levels(mm: &Matching) -> Vec<f64> {
+pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
     let k = mm.k0 + mm.k1;
     let len = mm.ring.len();
     let c_out: Vec<usize> = (0..=k + 1).collect();
@@ -294,7 +286,7 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
         v0: mm.ring[0],
         v1: mm.ring[k + 1],
         paths,
-        shape: PathShape::Taut,
+        used: super::Used::Perimeter(PathShape::Taut),
         k0: mm.k0,
         inside: tri.map(std::sync::Arc::new),
     }

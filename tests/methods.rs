@@ -1,0 +1,115 @@
+//! The three path methods and the automatic choice, over the corpus.
+
+mod common;
+
+use svgmorph::quality::{frames_at, measure, summarize, Measures};
+use svgmorph::{Method, Morph, Options};
+
+fn morph_with(pair: &common::Pair, method: Method) -> svgmorph::Result<Morph> {
+    let a = svgmorph::input::load(&common::corpus().join(&pair.a))?;
+    let mut b = svgmorph::input::load(&common::corpus().join(&pair.b))?;
+    svgmorph::input::place(&a, &mut b);
+    Morph::new(
+        &a.region,
+        &b.region,
+        &Options {
+            method,
+            ..Options::default()
+        },
+    )
+}
+
+#[test]
+fn every_method_keeps_end_frames_exact_and_structure_constant() {
+    for method in [
+        Method::Perimeter,
+        Method::Midpoint,
+        Method::Projection,
+        Method::Auto,
+    ] {
+        for pair in common::pairs() {
+            let Ok(m) = morph_with(&pair, method) else {
+                continue;
+            };
+            let s = summarize(&m, &frames_at(&m, &[0.0, 0.3, 0.7, 1.0]));
+            assert!(s.constant_structure, "{method:?} {}", pair.name());
+            assert!(
+                s.start_error < 0.005,
+                "{method:?} {}: start {}",
+                pair.name(),
+                s.start_error
+            );
+            assert!(
+                s.end_error < 0.005,
+                "{method:?} {}: end {}",
+                pair.name(),
+                s.end_error
+            );
+        }
+    }
+}
+
+/// Each measure as "lower is better".
+fn costs(m: &Measures) -> [f64; 4] {
+    [
+        m.self_intersecting as f64 / m.frames as f64,
+        1.0 - m.min_core_coverage,
+        m.max_outside,
+        m.max_regression,
+    ]
+}
+
+#[test]
+fn auto_is_within_one_percent_of_the_best_single_method() {
+    let names = [
+        "self-intersecting share",
+        "core loss",
+        "outside",
+        "regression",
+    ];
+    for pair in common::pairs().into_iter().filter(|p| p.needs.is_empty()) {
+        let auto = costs(&measure(&morph_with(&pair, Method::Auto).unwrap(), 30));
+        let mut best = [f64::INFINITY; 4];
+        for method in [Method::Perimeter, Method::Midpoint, Method::Projection] {
+            let c = costs(&measure(&morph_with(&pair, method).unwrap(), 30));
+            for k in 0..4 {
+                best[k] = best[k].min(c[k]);
+            }
+        }
+        for k in 0..4 {
+            assert!(
+                auto[k] <= best[k] + 0.01,
+                "{}: auto's {} is {:.4}, the best method's {:.4}",
+                pair.name(),
+                names[k],
+                auto[k],
+                best[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_caller_can_choose_the_method_per_part() {
+    let pair = common::pairs()
+        .into_iter()
+        .find(|p| p.b.ends_with("tentacles.svg"))
+        .unwrap();
+    let a = svgmorph::input::load(&common::corpus().join(&pair.a)).unwrap();
+    let b = svgmorph::input::load(&common::corpus().join(&pair.b)).unwrap();
+    let m = Morph::with_methods(&a.region, &b.region, &Options::default(), |i, _| {
+        if i == 0 {
+            Method::Projection
+        } else {
+            Method::Perimeter
+        }
+    })
+    .unwrap();
+    assert!(matches!(
+        m.choices[0].used,
+        svgmorph::paths::Used::Projection(_)
+    ));
+    assert!(m.choices[1..]
+        .iter()
+        .all(|c| matches!(c.used, svgmorph::paths::Used::Perimeter(_))));
+}
