@@ -78,6 +78,12 @@ fn edge_key(a: Point, b: Point) -> (Key, Key) {
 /// This version morphs one core component without holes, and parts that are simple rings
 /// attached to it along one stretch each; anything else is reported as unsupported.
 pub fn layout(ov: &Overlap) -> Result<Layout> {
+    layout_with(ov, true)
+}
+
+/// [`layout`], with `nested` saying whether one shape inside the other (outlines apart) is
+/// morphed through a slit (see [`nested_layout`]) or reported as an error.
+pub fn layout_with(ov: &Overlap, nested: bool) -> Result<Layout> {
     if ov.core.is_empty() {
         return Err(Error::NoCrossing("the shapes do not overlap".into()));
     }
@@ -103,6 +109,15 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         && (0..core.len())
             .all(|i| owner.get(&edge_key(core[i], core[(i + 1) % core.len()])) == first)
     {
+        let i = *first.unwrap_or(&0);
+        if nested && ov.core[0].len() == 1 && all.len() == 1 && all[i].len() == 2 {
+            let kind = if ov.absorbed.is_empty() {
+                PartKind::Grown
+            } else {
+                PartKind::Absorbed
+            };
+            return Ok(nested_layout(core, &all[i][0], kind));
+        }
         return Err(Error::NoCrossing(
             "one shape lies inside the other without their outlines crossing".into(),
         ));
@@ -158,6 +173,43 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
         }
     }
     Ok(Layout { runs, parts })
+}
+
+/// One shape inside the other: the part is a ring around the core. It is cut open along a slit,
+/// the shortest segment between a vertex of the core and a vertex of the part's outer outline,
+/// and becomes a part attached along the whole core outline: C_in runs round the core from the
+/// slit's foot back to it, C_out runs out along the slit, round the outer outline and back down
+/// the slit. v_I0 and v_I1 are the same point, the slit's foot, at the two ends of the cut.
+pub fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
+    let (mut best, mut ia, mut ib) = (f64::INFINITY, 0, 0);
+    for (i, p) in core.iter().enumerate() {
+        for (j, q) in outer.iter().enumerate() {
+            let d = p.distance_squared(*q);
+            if d < best {
+                (best, ia, ib) = (d, i, j);
+            }
+        }
+    }
+    let n = core.len();
+    let mut c_in: Vec<Point> = (0..=n).map(|k| core[(ia + k) % n]).collect();
+    c_in.dedup();
+    let m = outer.len();
+    // The outer outline has the core's orientation (i_overlay gives every outer ring the same).
+    let mut c_out = vec![core[ia]];
+    c_out.extend((0..=m).map(|k| outer[(ib + k) % m]));
+    c_out.push(core[ia]);
+    let part = Part {
+        kind,
+        c_out,
+        c_in: c_in.clone(),
+    };
+    Layout {
+        runs: vec![Run {
+            border: Border::Part(0),
+            chain: c_in,
+        }],
+        parts: vec![part],
+    }
 }
 
 fn owner_set(core: &Ring) -> std::collections::HashSet<(Key, Key)> {

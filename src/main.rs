@@ -54,6 +54,9 @@ struct Args {
     /// Decimals of written coordinates (default: enough for 1/4000 of the drawing's size).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
     precision: Option<u8>,
+    /// Make shapes whose outlines do not cross an error, instead of morphing through a slit.
+    #[arg(long)]
+    strict: bool,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
@@ -140,6 +143,7 @@ fn run(args: &Args) -> Result<(), Error> {
             density,
             method: args.method,
             shape: args.paths,
+            strict: args.strict,
         },
     )
     .map_err(|e| name_pair(e, args))?;

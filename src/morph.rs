@@ -2,9 +2,11 @@
 
 use crate::chains::Part;
 use crate::chains::{self, Border, Layout};
+use crate::distance::{self, Split};
 use crate::error::{Error, Result};
-use crate::geometry::polygon::ring_length;
-use crate::geometry::resample::resample_chain;
+use crate::geometry::polygon::{chain_length, ring_length};
+use crate::geometry::resample::{resample_chain, resample_chain_to};
+use crate::geometry::Point;
 use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap, Overlap};
@@ -22,6 +24,9 @@ pub struct Options {
     pub method: Method,
     /// How Perimeter paths run.
     pub shape: PathShape,
+    /// Refuse shapes whose outlines do not cross (one inside the other) instead of morphing
+    /// them through a slit.
+    pub strict: bool,
 }
 
 impl Default for Options {
@@ -30,6 +35,7 @@ impl Default for Options {
             density: Density::Points(DEFAULT_POINTS),
             method: Method::Auto,
             shape: PathShape::Auto,
+            strict: false,
         }
     }
 }
@@ -76,14 +82,20 @@ impl Morph {
         choose: impl Fn(usize, &Part) -> Method,
     ) -> Result<Morph> {
         let ov = overlap(a, b);
-        let mut layout = chains::layout(&ov)?;
+        let mut layout = chains::layout_with(&ov, !options.strict)?;
         let spacing = spacing(a, b, options.density)?;
         resample(&mut layout, spacing);
+        let splits: Vec<Split> = layout
+            .parts
+            .iter_mut()
+            .map(|p| resample_part(p, spacing))
+            .collect();
         let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
             .parts
             .iter()
+            .zip(&splits)
             .enumerate()
-            .map(|(i, p)| paths::build(p, choose(i, p), options.shape))
+            .map(|(i, (p, &split))| paths::build(p, split, choose(i, p), options.shape))
             .unzip();
         let tracks = merge::merge(&layout, &parts);
         Ok(Morph {
@@ -129,14 +141,69 @@ fn spacing(a: &Region, b: &Region, density: Density) -> Result<f64> {
     Ok(s.max(len / 1.0e6))
 }
 
+/// Sides whose chains differ in length by more than this factor keep the paper's count rules.
+const MAX_EQUALIZED_RATIO: f64 = 3.0;
+
+/// Resamples a part (given as flattened chains) and splits it into its two sides, each side of
+/// C_out and C_in resampled to the same number of vertices, so that the matching counted from
+/// each intersection vertex pairs the k-th vertex of one chain with the k-th of the other all
+/// the way up: the paper's unequal-count rules (stacked extras, surplus vertices sent to the
+/// intersection vertex) bunch vertices at the corners of a part whose chains differ in length.
+/// The split is found on a provisional resampling and moved to the nearest flattened vertex.
+/// Parts whose split leaves a side empty, or whose chains differ in length by more than
+/// [`MAX_EQUALIZED_RATIO`] on a side, keep plain spacing and the paper's rules.
+fn resample_part(part: &mut Part, spacing: f64) -> Split {
+    let provisional = Part {
+        kind: part.kind,
+        c_out: resample_chain(&part.c_out, spacing),
+        c_in: resample_chain(&part.c_in, spacing),
+    };
+    let split = distance::split_by_geodesic(&provisional);
+    let (mo, mi) = (provisional.c_out.len() - 1, provisional.c_in.len() - 1);
+    if split.out == 0 || split.inner == 0 || split.out >= mo || split.inner >= mi {
+        *part = provisional;
+        return split;
+    }
+    let nearest = |chain: &[Point], p: Point| {
+        (1..chain.len() - 1).min_by(|&a, &b| chain[a].distance(p).total_cmp(&chain[b].distance(p)))
+    };
+    let (Some(ho), Some(hi)) = (
+        nearest(&part.c_out, provisional.c_out[split.out]),
+        nearest(&part.c_in, provisional.c_in[split.inner]),
+    ) else {
+        *part = provisional;
+        return split;
+    };
+    let pieces = |chain: &[Point]| ((chain_length(chain) / spacing).round() as usize).max(1);
+    let (o0, i0) = (pieces(&part.c_out[..=ho]), pieces(&part.c_in[..=hi]));
+    let (o1, i1) = (pieces(&part.c_out[ho..]), pieces(&part.c_in[hi..]));
+    // A narrow base under a long part (a tentacle) keeps the paper's rule: crowding the base
+    // with as many vertices as the part's sides makes its front fold.
+    let ratio = |a: usize, b: usize| a.max(b) as f64 / a.min(b) as f64;
+    if ratio(o0, i0) > MAX_EQUALIZED_RATIO || ratio(o1, i1) > MAX_EQUALIZED_RATIO {
+        *part = provisional;
+        return split;
+    }
+    let (n0, n1) = (o0.max(i0), o1.max(i1));
+    // Corners can take more pieces than asked: the split is wherever the first side ends.
+    let join = |chain: &[Point], at: usize| {
+        let mut a = resample_chain_to(&chain[..=at], n0);
+        let first = a.len() - 1;
+        let b = resample_chain_to(&chain[at..], n1);
+        a.extend(&b[1..]);
+        (a, first)
+    };
+    let (c_out, out) = join(&part.c_out, ho);
+    let (c_in, inner) = join(&part.c_in, hi);
+    part.c_out = c_out;
+    part.c_in = c_in;
+    Split { out, inner }
+}
+
 fn resample(layout: &mut Layout, spacing: f64) {
     for run in layout.runs.iter_mut() {
         if run.border == Border::Shared {
             run.chain = resample_chain(&run.chain, spacing);
         }
-    }
-    for part in layout.parts.iter_mut() {
-        part.c_out = resample_chain(&part.c_out, spacing);
-        part.c_in = resample_chain(&part.c_in, spacing);
     }
 }

@@ -125,13 +125,33 @@ fn shapes_that_do_not_overlap_are_reported_with_both_names() {
 }
 
 #[test]
-fn contained_shapes_are_reported() {
-    fails_cleanly(
-        &corpus("synthetic/square.svg"),
-        &corpus("synthetic/disc-big.svg"),
-        1,
-        &["disc-big.svg", "inside"],
+fn contained_shapes_are_reported_when_strict() {
+    let dir = scratch("strict");
+    let out = dir.join("anim.svg");
+    std::fs::write(&out, "precious").unwrap();
+    let (a, b) = (
+        corpus("synthetic/square.svg"),
+        corpus("synthetic/disc-big.svg"),
     );
+    let o = svgmorph(&[&a, &b, "--strict", "-o", out.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("disc-big.svg") && err.contains("inside"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "precious");
+}
+
+#[test]
+fn contained_shapes_morph_through_a_slit() {
+    let (a, b) = (
+        corpus("synthetic/square.svg"),
+        corpus("synthetic/disc-big.svg"),
+    );
+    let o = svgmorph(&[&a, &b, "-o", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("<animate"));
 }
 
 #[test]

@@ -27,6 +27,47 @@ pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
     out
 }
 
+/// Resamples an open chain into exactly `pieces` pieces (at least one per corner-to-corner run):
+/// the pieces are shared among the runs in proportion to their lengths (largest remainders), and
+/// each run is cut evenly. End points and corners are kept exactly.
+pub fn resample_chain_to(chain: &[Point], pieces: usize) -> Vec<Point> {
+    if chain.len() < 2 {
+        return chain.to_vec();
+    }
+    let mut cuts = vec![0];
+    for i in 1..chain.len() - 1 {
+        if turn_angle(chain[i - 1], chain[i], chain[i + 1]) > CORNER_ANGLE {
+            cuts.push(i);
+        }
+    }
+    cuts.push(chain.len() - 1);
+    let lens: Vec<f64> = cuts
+        .windows(2)
+        .map(|w| chain_length(&chain[w[0]..=w[1]]))
+        .collect();
+    let total: f64 = lens.iter().sum::<f64>().max(1e-300);
+    let pieces = pieces.max(lens.len());
+    let extra = pieces - lens.len();
+    let share: Vec<f64> = lens.iter().map(|l| extra as f64 * l / total).collect();
+    let mut counts: Vec<usize> = share.iter().map(|s| 1 + s.floor() as usize).collect();
+    let mut order: Vec<usize> = (0..lens.len()).collect();
+    order.sort_by(|&a, &b| (share[b] - share[b].floor()).total_cmp(&(share[a] - share[a].floor())));
+    let mut left = pieces - counts.iter().sum::<usize>();
+    for &r in order.iter().cycle().take(left * 2) {
+        if left == 0 {
+            break;
+        }
+        counts[r] += 1;
+        left -= 1;
+    }
+    let mut out = vec![chain[0]];
+    for (w, &c) in cuts.windows(2).zip(&counts) {
+        let run = &chain[w[0]..=w[1]];
+        resample_run(run, chain_length(run) / c as f64, &mut out);
+    }
+    out
+}
+
 /// Appends the resampled run without its first point (already in `out`).
 fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
     let len = chain_length(run);
@@ -118,6 +159,24 @@ mod tests {
             let d = w[0].distance(w[1]);
             assert!((0.8..=1.3).contains(&d), "spacing {d}");
         }
+    }
+
+    #[test]
+    fn resampling_to_a_count_gives_that_count_and_keeps_corners() {
+        let chain = [
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 0.0),
+            Point::new(3.0, 1.0),
+        ];
+        for n in [2, 5, 9] {
+            let r = resample_chain_to(&chain, n);
+            assert_eq!(r.len(), n + 1, "{n}");
+            assert!(r.contains(&Point::new(3.0, 0.0)));
+            assert_eq!(r[n], chain[2]);
+        }
+        // Three quarters of the pieces go to the leg three times as long.
+        let r = resample_chain_to(&chain, 8);
+        assert_eq!(r.iter().filter(|p| p.y == 0.0).count(), 7);
     }
 
     #[test]

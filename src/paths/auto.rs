@@ -9,7 +9,7 @@
 
 use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
-use crate::distance::{part_ring, split_by_geodesic};
+use crate::distance::{part_ring, Split};
 use crate::geometry::polygon::{crossings, signed_area};
 use crate::geometry::Point;
 use crate::overlap::boolean_area;
@@ -28,9 +28,9 @@ pub struct Choice {
     pub depth: f64,
 }
 
-/// Builds a part's paths by `method` (Perimeter paths by `shape`).
-pub fn build(part: &Part, method: Method, shape: PathShape) -> (PartPaths, Choice) {
-    let split = split_by_geodesic(part);
+/// Builds a part's paths by `method` (Perimeter paths by `shape`), its sides split by `split`
+/// (see [`crate::distance::split_by_geodesic`]).
+pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (PartPaths, Choice) {
     let mm = perimeter::Matching::new(part, split);
     let depth = perimeter::levels(&mm)
         .iter()

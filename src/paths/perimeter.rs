@@ -140,7 +140,9 @@ pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
     match shape {
         PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
         PathShape::Taut => taut_paths(part, &Matching::new(part, split)),
-        PathShape::Auto => super::auto::build(part, super::Method::Perimeter, PathShape::Auto).0,
+        PathShape::Auto => {
+            super::auto::build(part, split, super::Method::Perimeter, PathShape::Auto).0
+        }
     }
 }
 
