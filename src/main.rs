@@ -54,9 +54,14 @@ struct Args {
     /// Decimals of written coordinates (default: enough for 1/4000 of the drawing's size).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
     precision: Option<u8>,
-    /// Make shapes whose outlines do not cross an error, instead of morphing through a slit.
+    /// Make shapes whose outlines do not cross an error (one inside the other, or apart),
+    /// instead of morphing through a slit or after moving one onto the other.
     #[arg(long)]
     strict: bool,
+    /// Move the destination by DX,DY (user units) for the morph, undone over time: chooses how
+    /// the shapes overlap. Without it, shapes that do not overlap are put centroid on centroid.
+    #[arg(long, value_name = "DX,DY", value_parser = parse_offset, allow_hyphen_values = true)]
+    offset: Option<(f64, f64)>,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
@@ -75,6 +80,14 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     match (p(w), p(h)) {
         (Some(w), Some(h)) => Ok((w, h)),
         _ => Err("width and height must be whole numbers from 1 to 16384".into()),
+    }
+}
+
+fn parse_offset(s: &str) -> Result<(f64, f64), String> {
+    let (x, y) = s.split_once(',').ok_or("expected DX,DY, e.g. 10,-5")?;
+    match (x.trim().parse::<f64>(), y.trim().parse::<f64>()) {
+        (Ok(x), Ok(y)) if x.is_finite() && y.is_finite() => Ok((x, y)),
+        _ => Err("DX and DY must be numbers".into()),
     }
 }
 
@@ -144,6 +157,7 @@ fn run(args: &Args) -> Result<(), Error> {
             method: args.method,
             shape: args.paths,
             strict: args.strict,
+            offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
         },
     )
     .map_err(|e| name_pair(e, args))?;

@@ -11,6 +11,7 @@ use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap, Overlap};
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
+use kurbo::Vec2;
 
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
@@ -24,9 +25,13 @@ pub struct Options {
     pub method: Method,
     /// How Perimeter paths run.
     pub shape: PathShape,
-    /// Refuse shapes whose outlines do not cross (one inside the other) instead of morphing
-    /// them through a slit.
+    /// Refuse shapes whose outlines do not cross (one inside the other, or apart) instead of
+    /// morphing them through a slit, or after moving one onto the other.
     pub strict: bool,
+    /// Move the destination by this for the morph (the move is undone over time), choosing
+    /// how the two shapes overlap; by default they are used where they are drawn, and shapes
+    /// that do not overlap are put centroid on centroid.
+    pub offset: Option<Vec2>,
 }
 
 impl Default for Options {
@@ -36,6 +41,7 @@ impl Default for Options {
             method: Method::Auto,
             shape: PathShape::Auto,
             strict: false,
+            offset: None,
         }
     }
 }
@@ -65,6 +71,8 @@ pub struct Morph {
     /// How each part's paths were chosen, indexed like `layout.parts`.
     pub choices: Vec<Choice>,
     tracks: Vec<Track>,
+    /// The destination was moved by this for the morph; `rings_at` moves it back over time.
+    pub offset: Vec2,
 }
 
 impl Morph {
@@ -81,7 +89,14 @@ impl Morph {
         options: &Options,
         choose: impl Fn(usize, &Part) -> Method,
     ) -> Result<Morph> {
-        let ov = overlap(a, b);
+        // Where the shapes do not overlap, the destination is moved onto the source for the
+        // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
+        let mut offset = options.offset.unwrap_or(Vec2::ZERO);
+        let mut ov = overlap(a, &translated(b, offset));
+        if ov.core.is_empty() && options.offset.is_none() && !options.strict {
+            offset = centroid(a) - centroid(b);
+            ov = overlap(a, &translated(b, offset));
+        }
         let mut layout = chains::layout_with(&ov, !options.strict)?;
         let spacing = spacing(a, b, options.density)?;
         resample(&mut layout, spacing);
@@ -106,18 +121,61 @@ impl Morph {
             parts,
             choices,
             tracks,
+            offset,
         })
     }
 
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
     pub fn rings_at(&self, t: f64) -> Vec<Ring> {
-        vec![merge::ring_at(&self.tracks, &self.parts, t.clamp(0.0, 1.0))]
+        let t = t.clamp(0.0, 1.0);
+        let mut ring = merge::ring_at(&self.tracks, &self.parts, t);
+        if self.offset != Vec2::ZERO {
+            let back = -self.offset * t;
+            for p in ring.iter_mut() {
+                *p += back;
+            }
+        }
+        vec![ring]
     }
 
     /// Number of vertices of the morphing outline (the same at every t).
     pub fn vertex_count(&self) -> usize {
         self.tracks.len()
     }
+}
+
+fn translated(r: &Region, d: Vec2) -> Region {
+    r.iter()
+        .map(|s| {
+            s.iter()
+                .map(|ring| ring.iter().map(|&p| p + d).collect())
+                .collect()
+        })
+        .collect()
+}
+
+/// Area-weighted centroid of a region (holes subtract).
+pub fn centroid(r: &Region) -> Point {
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for ring in r.iter().flatten() {
+        let n = ring.len();
+        for i in 0..n {
+            let (p, q) = (ring[i], ring[(i + 1) % n]);
+            let c = p.x * q.y - q.x * p.y;
+            a += c;
+            cx += (p.x + q.x) * c;
+            cy += (p.y + q.y) * c;
+        }
+    }
+    if a.abs() < 1e-300 {
+        return r
+            .first()
+            .and_then(|s| s.first())
+            .and_then(|ring| ring.first())
+            .copied()
+            .unwrap_or(Point::ZERO);
+    }
+    Point::new(cx / (3.0 * a), cy / (3.0 * a))
 }
 
 fn spacing(a: &Region, b: &Region, density: Density) -> Result<f64> {

@@ -32,20 +32,28 @@ fn stderr(o: &Output) -> String {
 
 /// Runs a failing command with an existing output file and checks the error contract.
 fn fails_cleanly(from: &str, to: &str, code: i32, mentions: &[&str]) {
+    fails_cleanly_with(&[], from, to, code, mentions)
+}
+
+/// [`fails_cleanly`] with extra arguments.
+fn fails_cleanly_with(extra: &[&str], from: &str, to: &str, code: i32, mentions: &[&str]) {
     let dir = scratch(&format!(
         "fail-{}",
         Path::new(to).file_stem().unwrap().to_string_lossy()
     ));
     let out = dir.join("anim.svg");
     std::fs::write(&out, "precious").unwrap();
-    let o = svgmorph(&[
+    let frames = dir.join("frames");
+    let mut args = vec![
         from,
         to,
         "-o",
         out.to_str().unwrap(),
         "--frames",
-        dir.join("frames").to_str().unwrap(),
-    ]);
+        frames.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let o = svgmorph(&args);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(code), "{err}");
     assert_eq!(
@@ -115,13 +123,28 @@ fn zero_area_shapes_are_reported() {
 }
 
 #[test]
-fn shapes_that_do_not_overlap_are_reported_with_both_names() {
-    fails_cleanly(
+fn shapes_that_do_not_overlap_are_reported_with_both_names_when_strict() {
+    fails_cleanly_with(
+        &["--strict"],
         &corpus("synthetic/disc-a.svg"),
         &corpus("synthetic/disc-far.svg"),
         1,
         &["disc-a.svg", "disc-far.svg", "do not overlap"],
     );
+}
+
+#[test]
+fn shapes_apart_morph_after_moving_one_onto_the_other() {
+    let (a, b) = (
+        corpus("synthetic/disc-a.svg"),
+        corpus("synthetic/disc-far.svg"),
+    );
+    let o = svgmorph(&[&a, &b, "-o", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = svgmorph(&[&a, &b, "-o", "-", "--offset", "-180,0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = svgmorph(&[&a, &b, "-o", "-", "--offset", "60"]);
+    assert_eq!(o.status.code(), Some(2));
 }
 
 #[test]

@@ -69,6 +69,25 @@ fn paper_case_pairs_meet_the_quality_measures() {
 }
 
 #[test]
+fn nested_and_separate_shapes_morph_with_exact_ends() {
+    for pair in common::pairs()
+        .into_iter()
+        .filter(|p| p.category == "contained" || p.category == "no-overlap")
+    {
+        let (m, ..) = common::morph(&pair).unwrap_or_else(|e| panic!("{}: {e}", pair.name()));
+        let fs = frames_at(&m, &instants());
+        let s = summarize(&m, &fs);
+        assert!(s.constant_structure, "{}", pair.name());
+        assert!(
+            s.start_error < 0.005 && s.end_error < 0.005,
+            "{}: {s:?}",
+            pair.name()
+        );
+        assert_eq!(s.self_intersecting, 0, "{}: {s:?}", pair.name());
+    }
+}
+
+#[test]
 fn other_pairs_morph_exactly_or_fail_with_a_message() {
     for pair in common::pairs().into_iter().filter(|p| !p.needs.is_empty()) {
         match common::morph(&pair) {
