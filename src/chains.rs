@@ -5,6 +5,7 @@
 //! at its two intersection vertices v_I0, v_I1 into C_in and C_out.
 
 use crate::error::{Error, Result};
+use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Ring};
 use crate::overlap::Overlap;
 use std::collections::HashMap;
@@ -47,14 +48,38 @@ pub struct Part {
     pub c_in: Vec<Point>,
 }
 
-/// The core boundary as a cycle of runs, with the parts its runs refer to.
+/// One outline of the morph.
+#[derive(Clone, Debug)]
+pub enum Outline {
+    /// A ring of the core as a cycle of runs: each starts where the previous one ends, and the
+    /// last ends where the first starts.
+    Core(Vec<Run>),
+    /// The island with this index in [`Layout::islands`].
+    Island(usize),
+}
+
+/// A part that is not attached along a stretch: it grows from, or shrinks to, a point inside it.
+#[derive(Clone, Debug)]
+pub struct Island {
+    /// Absorbed or grown.
+    pub kind: PartKind,
+    /// Its outline.
+    pub ring: Ring,
+    /// Whether the outline is whole at t = 0 (and a point at t = 1), or the other way round.
+    /// An island of A and a hole of A that B fills start whole; an island of B and a hole of B
+    /// inside A start as a point.
+    pub present_at_start: bool,
+}
+
+/// The outlines of the morph, with the parts their runs refer to.
 #[derive(Clone, Debug)]
 pub struct Layout {
-    /// Runs in order around the core; each starts where the previous one ends, and the last
-    /// ends where the first starts.
-    pub runs: Vec<Run>,
+    /// The outlines, one per ring of the morph.
+    pub rings: Vec<Outline>,
     /// The parts, each attached to exactly one run.
     pub parts: Vec<Part>,
+    /// The islands.
+    pub islands: Vec<Island>,
 }
 
 type Key = (u64, u64);
@@ -75,104 +100,176 @@ fn edge_key(a: Point, b: Point) -> (Key, Key) {
 
 /// Cuts the core boundary and the parts into chains.
 ///
-/// This version morphs one core component without holes, and parts that are simple rings
-/// attached to it along one stretch each; anything else is reported as unsupported.
+/// Every ring of every core component becomes an outline of the morph. A part attached to a
+/// core ring along one stretch morphs by its paths; a part that touches no core ring (an
+/// island) or that fills a hole of the core entirely becomes an [`Island`] that grows from, or
+/// shrinks to, a point inside it. A part attached along several stretches, or a part with a hole
+/// of its own, is reported as unsupported.
 pub fn layout(ov: &Overlap) -> Result<Layout> {
-    layout_with(ov, true)
+    layout_with(ov, true, 0.0)
 }
 
 /// [`layout`], with `nested` saying whether one shape inside the other (outlines apart) is
-/// morphed through a slit (see [`nested_layout`]) or reported as an error.
-pub fn layout_with(ov: &Overlap, nested: bool) -> Result<Layout> {
+/// morphed through a slit (see [`nested_layout`]) or reported as an error, and `min_width`
+/// the mean width (2 · area / perimeter) under which a part is a sliver: where the outlines of
+/// A and B run together but were flattened differently. Slivers are left out, their outline
+/// shared with the core counting as shared outline.
+pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
     if ov.core.is_empty() {
         return Err(Error::NoCrossing("the shapes do not overlap".into()));
     }
-    if ov.core.len() > 1 {
-        return Err(Error::Unsupported(format!(
-            "the overlap has {} separate components; this version morphs a single one",
-            ov.core.len()
-        )));
-    }
-    let core = &ov.core[0][0];
+    let sliver = |s: &Vec<Ring>| {
+        let area: f64 = s.iter().map(|r| signed_area(r)).sum::<f64>().abs();
+        let perimeter: f64 = s
+            .iter()
+            .map(|r| crate::geometry::polygon::ring_length(r))
+            .sum();
+        2.0 * area < min_width * perimeter
+    };
+    let all: Vec<(PartKind, &Vec<Ring>)> = ov
+        .absorbed
+        .iter()
+        .map(|s| (PartKind::Absorbed, s))
+        .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
+        .filter(|(_, s)| !sliver(s))
+        .collect();
     // Every edge of every part outline (holes included), by owner.
-    let all: Vec<&Vec<Ring>> = ov.absorbed.iter().chain(ov.grown.iter()).collect();
     let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
-    for (i, shape) in all.iter().enumerate() {
+    for (i, (_, shape)) in all.iter().enumerate() {
         for ring in shape.iter() {
             for j in 0..ring.len() {
                 owner.insert(edge_key(ring[j], ring[(j + 1) % ring.len()]), i);
             }
         }
     }
-    let first = owner.get(&edge_key(core[0], core[1 % core.len()]));
-    if first.is_some()
-        && (0..core.len())
-            .all(|i| owner.get(&edge_key(core[i], core[(i + 1) % core.len()])) == first)
+    let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
+    let labels: Vec<Vec<Option<usize>>> = core_rings
+        .iter()
+        .map(|r| {
+            (0..r.len())
+                .map(|i| owner.get(&edge_key(r[i], r[(i + 1) % r.len()])).copied())
+                .collect()
+        })
+        .collect();
+    let whole = |k: usize| {
+        labels[k]
+            .first()
+            .copied()
+            .flatten()
+            .filter(|_| labels[k].windows(2).all(|w| w[0] == w[1]))
+    };
+    // One shape inside the other: the only core ring is owned whole by a ring-shaped part.
+    if ov.core.len() == 1
+        && ov.core[0].len() == 1
+        && all.len() == 1
+        && all[0].1.len() == 2
+        && whole(0).is_some()
     {
-        let i = *first.unwrap_or(&0);
-        if nested && ov.core[0].len() == 1 && all.len() == 1 && all[i].len() == 2 {
-            let kind = if ov.absorbed.is_empty() {
-                PartKind::Grown
-            } else {
-                PartKind::Absorbed
-            };
-            return Ok(nested_layout(core, &all[i][0], kind));
+        if nested {
+            return Ok(nested_layout(core_rings[0], &all[0].1[0], all[0].0));
         }
         return Err(Error::NoCrossing(
             "one shape lies inside the other without their outlines crossing".into(),
         ));
     }
-    if ov.core[0].len() > 1 || all.iter().any(|s| s.len() > 1) {
-        return Err(Error::Unsupported(
-            "shapes with holes are not supported yet".into(),
-        ));
-    }
-    let rings: Vec<(PartKind, &Ring)> = ov
-        .absorbed
+    let core_edges: std::collections::HashSet<(Key, Key)> = core_rings
         .iter()
-        .map(|s| (PartKind::Absorbed, &s[0]))
-        .chain(ov.grown.iter().map(|s| (PartKind::Grown, &s[0])))
+        .flat_map(|r| (0..r.len()).map(move |i| edge_key(r[i], r[(i + 1) % r.len()])))
         .collect();
-    let n = core.len();
-    let label: Vec<Option<usize>> = (0..n)
-        .map(|i| owner.get(&edge_key(core[i], core[(i + 1) % n])).copied())
-        .collect();
-    let runs = split_runs(core, &label)?;
-    let mut parts = Vec::with_capacity(rings.len());
-    let mut runs_of = vec![0usize; rings.len()];
-    for r in &runs {
-        if let Border::Part(i) = r.border {
-            runs_of[i] += 1;
+    let mut layout = Layout {
+        rings: Vec::new(),
+        parts: Vec::new(),
+        islands: Vec::new(),
+    };
+    let mut used = vec![0usize; all.len()];
+    for (k, ring) in core_rings.iter().enumerate() {
+        if let Some(i) = whole(k) {
+            let (kind, shape) = all[i];
+            let outer_is_ring = core_ring_edges(ring).contains(&edge_key(shape[0][0], shape[0][1]));
+            used[i] += 1;
+            if outer_is_ring {
+                // A part that fills a hole of the core: its outline is this whole ring, and its
+                // own holes (if any) are joined to it by slits.
+                let present_at_start = kind == PartKind::Grown;
+                let mut chain = (*ring).clone();
+                chain.push(ring[0]);
+                let mut r = splice_holes(chain, &shape[1..], signed_area(ring));
+                r.pop();
+                layout.islands.push(Island {
+                    kind,
+                    ring: r,
+                    present_at_start,
+                });
+                layout.rings.push(Outline::Island(layout.islands.len() - 1));
+            } else {
+                // The core ring is a hole of the part: the part is cut open along a slit.
+                if !nested {
+                    return Err(Error::NoCrossing(
+                        "one shape lies inside the other without their outlines crossing".into(),
+                    ));
+                }
+                let others: Vec<Ring> = shape[1..]
+                    .iter()
+                    .filter(|h| !core_ring_edges(ring).contains(&edge_key(h[0], h[1])))
+                    .cloned()
+                    .collect();
+                let (part, mut run) = slit_part(ring, &shape[0], &others, kind);
+                layout.parts.push(part);
+                run.border = Border::Part(layout.parts.len() - 1);
+                layout.rings.push(Outline::Core(vec![run]));
+            }
+            continue;
+        }
+        let mut runs = split_runs(ring, &labels[k])?;
+        for r in runs.iter_mut() {
+            if let Border::Part(i) = r.border {
+                used[i] += 1;
+                let (kind, shape) = all[i];
+                let is_core = |h: &Ring| core_edges.contains(&edge_key(h[0], h[1 % h.len()]));
+                if shape[1..].iter().any(is_core) {
+                    return Err(Error::Unsupported(
+                        "a part around a piece of the overlap is not supported yet".into(),
+                    ));
+                }
+                let mut c_out = outer_chain(&shape[0], &r.chain, &core_edges)?;
+                if shape.len() > 1 {
+                    // A hole of the part is C_out too: joined to it by a slit.
+                    let sense = signed_area(&c_out)
+                        + signed_area(&r.chain.iter().rev().copied().collect::<Vec<_>>());
+                    c_out = splice_holes(c_out, &shape[1..], sense);
+                }
+                layout.parts.push(Part {
+                    kind,
+                    c_out,
+                    c_in: r.chain.clone(),
+                });
+                r.border = Border::Part(layout.parts.len() - 1);
+            }
+        }
+        layout.rings.push(Outline::Core(runs));
+    }
+    for (i, &(kind, shape)) in all.iter().enumerate() {
+        match used[i] {
+            0 => {
+                // An island: a component of A or B that does not touch the core; its holes are
+                // joined to its outline by slits.
+                let present_at_start = kind == PartKind::Absorbed;
+                let mut chain = shape[0].clone();
+                chain.push(shape[0][0]);
+                let mut ring = splice_holes(chain, &shape[1..], signed_area(&shape[0]));
+                ring.pop();
+                layout.islands.push(Island { kind, ring, present_at_start });
+                layout.rings.push(Outline::Island(layout.islands.len() - 1));
+            }
+            1 => {}
+            n => {
+                return Err(Error::Unsupported(format!(
+                    "a part touches the overlap along {n} separate stretches; this version needs each part attached once"
+                )))
+            }
         }
     }
-    if let Some(i) = runs_of.iter().position(|&c| c != 1) {
-        let what = if runs_of[i] == 0 {
-            "a part does not touch the overlap (an island)".to_string()
-        } else {
-            format!(
-                "a part touches the overlap along {} separate stretches",
-                runs_of[i]
-            )
-        };
-        return Err(Error::Unsupported(format!(
-            "{what}; this version needs each part attached once"
-        )));
-    }
-    // Renumber parts in the order their runs appear, so that part i is the i-th part run.
-    let mut runs = runs;
-    for r in runs.iter_mut() {
-        if let Border::Part(i) = r.border {
-            let (kind, ring) = rings[i];
-            let c_out = outer_chain(ring, &r.chain, &owner_set(core))?;
-            parts.push(Part {
-                kind,
-                c_out,
-                c_in: r.chain.clone(),
-            });
-            r.border = Border::Part(parts.len() - 1);
-        }
-    }
-    Ok(Layout { runs, parts })
+    Ok(layout)
 }
 
 /// One shape inside the other: the part is a ring around the core. It is cut open along a slit,
@@ -181,6 +278,17 @@ pub fn layout_with(ov: &Overlap, nested: bool) -> Result<Layout> {
 /// slit's foot back to it, C_out runs out along the slit, round the outer outline and back down
 /// the slit. v_I0 and v_I1 are the same point, the slit's foot, at the two ends of the cut.
 pub fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
+    let (part, run) = slit_part(core, outer, &[], kind);
+    Layout {
+        rings: vec![Outline::Core(vec![run])],
+        parts: vec![part],
+        islands: Vec::new(),
+    }
+}
+
+/// A part around a whole core ring (the ring is one of its holes), cut open along the shortest
+/// slit from the core ring to the part's outer outline; its other holes are joined to C_out.
+fn slit_part(core: &Ring, outer: &Ring, other_holes: &[Ring], kind: PartKind) -> (Part, Run) {
     let (mut best, mut ia, mut ib) = (f64::INFINITY, 0, 0);
     for (i, p) in core.iter().enumerate() {
         for (j, q) in outer.iter().enumerate() {
@@ -191,31 +299,55 @@ pub fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
         }
     }
     let n = core.len();
-    let mut c_in: Vec<Point> = (0..=n).map(|k| core[(ia + k) % n]).collect();
-    c_in.dedup();
+    let c_in: Vec<Point> = (0..=n).map(|k| core[(ia + k) % n]).collect();
     let m = outer.len();
-    // The outer outline has the core's orientation (i_overlay gives every outer ring the same).
+    // The outer outline has the core ring's orientation (i_overlay gives outer rings one sense).
     let mut c_out = vec![core[ia]];
     c_out.extend((0..=m).map(|k| outer[(ib + k) % m]));
     c_out.push(core[ia]);
-    let part = Part {
-        kind,
-        c_out,
-        c_in: c_in.clone(),
-    };
-    Layout {
-        runs: vec![Run {
-            border: Border::Part(0),
-            chain: c_in,
-        }],
-        parts: vec![part],
+    if !other_holes.is_empty() {
+        c_out = splice_holes(c_out, other_holes, signed_area(outer));
     }
+    let run = Run {
+        border: Border::Part(0),
+        chain: c_in.clone(),
+    };
+    (Part { kind, c_out, c_in }, run)
 }
 
-fn owner_set(core: &Ring) -> std::collections::HashSet<(Key, Key)> {
-    (0..core.len())
-        .map(|i| edge_key(core[i], core[(i + 1) % core.len()]))
+fn core_ring_edges(ring: &Ring) -> std::collections::HashSet<(Key, Key)> {
+    (0..ring.len())
+        .map(|i| edge_key(ring[i], ring[(i + 1) % ring.len()]))
         .collect()
+}
+
+/// Joins holes to an open chain by slits: each hole, walked against the sense `sense` of the
+/// outline it lies in (the sign of that outline's area), is spliced in at the interior chain
+/// vertex nearest to it, out along the slit, round the hole and back. The chain's ends stay.
+fn splice_holes(mut chain: Vec<Point>, holes: &[Ring], sense: f64) -> Vec<Point> {
+    for hole in holes {
+        if chain.len() < 3 || hole.len() < 3 {
+            continue;
+        }
+        let mut h = hole.clone();
+        if signed_area(&h) * sense > 0.0 {
+            h.reverse();
+        }
+        let (mut best, mut ci, mut hj) = (f64::INFINITY, 1, 0);
+        for (i, p) in chain.iter().enumerate().take(chain.len() - 1).skip(1) {
+            for (j, q) in h.iter().enumerate() {
+                let d = p.distance_squared(*q);
+                if d < best {
+                    (best, ci, hj) = (d, i, j);
+                }
+            }
+        }
+        let mut out = chain[..=ci].to_vec();
+        out.extend((0..=h.len()).map(|k| h[(hj + k) % h.len()]));
+        out.extend_from_slice(&chain[ci..]);
+        chain = out;
+    }
+    chain
 }
 
 /// Cuts the core ring into maximal runs of edges with the same label.
@@ -308,7 +440,7 @@ mod tests {
         let o = overlap(&rect(0.0, 0.0, 4.0, 4.0), &rect(2.0, 1.0, 7.0, 3.0));
         let l = layout(&o).unwrap();
         assert_eq!(l.parts.len(), 2);
-        assert_eq!(l.runs.len(), 2);
+        assert!(matches!(&l.rings[0], Outline::Core(runs) if runs.len() == 2));
         for p in &l.parts {
             assert_eq!(p.c_in[0], p.c_out[0]);
             assert_eq!(p.c_in.last(), p.c_out.last());

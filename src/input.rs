@@ -146,47 +146,67 @@ impl Walker<'_> {
         }
     }
 
+    /// Adds what a path paints: its fill, by its fill rule, and its stroke's outline (the
+    /// area the stroke covers, joins, caps and dashes included), as filled area.
     fn path(&mut self, p: &usvg::Path) {
         if !p.is_visible() {
             return;
         }
-        let Some(fill) = p.fill() else {
-            if p.stroke().is_some() {
-                self.warn("stroke-only paths are ignored (only filled areas morph)");
-            }
-            return;
-        };
-        if p.stroke().is_some() {
-            self.warn("strokes are ignored (only filled areas morph)");
-        }
         let t = p.abs_transform();
-        let abs = Affine::new([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from));
-        let bez = to_bez(p.data(), self.canvas_to_user * abs);
-        let rings: Vec<Ring> = flatten_path(&bez, self.tolerance);
+        let abs =
+            self.canvas_to_user * Affine::new([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from));
+        if let Some(fill) = p.fill() {
+            let rule = match fill.rule() {
+                usvg::FillRule::NonZero => FillRule::NonZero,
+                usvg::FillRule::EvenOdd => FillRule::EvenOdd,
+            };
+            if self.add(p.data(), abs, rule) && self.fill.is_none() {
+                self.fill = Some(paint_of(
+                    fill.paint(),
+                    fill.opacity().get() as f64,
+                    self.doc,
+                ));
+            }
+        }
+        if let Some(stroke) = p.stroke() {
+            // Stroke in the path's own units, finely enough for the whole transform.
+            let scale = (abs.determinant().abs().sqrt() * 4.0).clamp(1.0, 1e4) as f32;
+            match p.data().stroke(&stroke.to_tiny_skia(), scale) {
+                Some(outline) => {
+                    if self.add(&outline, abs, FillRule::NonZero) && self.fill.is_none() {
+                        self.fill = Some(paint_of(
+                            stroke.paint(),
+                            stroke.opacity().get() as f64,
+                            self.doc,
+                        ));
+                    }
+                }
+                None => self.warn("a stroke that could not be outlined is ignored"),
+            }
+        }
+    }
+
+    /// Flattens a path and adds its area by `rule`; whether it added any area.
+    fn add(&mut self, path: &usvg::tiny_skia_path::Path, ts: Affine, rule: FillRule) -> bool {
+        let rings: Vec<Ring> = flatten_path(&to_bez(path, ts), self.tolerance);
         if rings
             .iter()
             .flatten()
             .any(|q| q.x.abs() > MAX_COORDINATE || q.y.abs() > MAX_COORDINATE)
         {
             self.warn("a path with coordinates beyond 1e7 is ignored");
-            return;
+            return false;
         }
-        let rule = match fill.rule() {
-            usvg::FillRule::NonZero => FillRule::NonZero,
-            usvg::FillRule::EvenOdd => FillRule::EvenOdd,
-        };
         let xy: Vec<Vec<[f64; 2]>> = rings
             .iter()
             .map(|r| r.iter().map(|q| [q.x, q.y]).collect())
             .collect();
         let region = region_from_xy(xy.simplify_shape_as::<i64>(rule));
         if region.is_empty() {
-            return;
-        }
-        if self.fill.is_none() {
-            self.fill = Some(paint_of(fill, self.doc));
+            return false;
         }
         self.shapes.push(region);
+        true
     }
 
     fn warn(&mut self, w: &str) {
@@ -196,9 +216,8 @@ impl Walker<'_> {
     }
 }
 
-fn paint_of(fill: &usvg::Fill, doc: &mut Document) -> Paint {
-    let opacity = fill.opacity().get() as f64;
-    match fill.paint() {
+fn paint_of(paint: &usvg::Paint, opacity: f64, doc: &mut Document) -> Paint {
+    match paint {
         usvg::Paint::Color(c) => Paint {
             rgb: [c.red, c.green, c.blue],
             opacity,
@@ -332,13 +351,30 @@ mod tests {
     }
 
     #[test]
-    fn stroke_only_is_an_error_that_says_why() {
-        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
-            <path fill="none" stroke="black" d="M0 0L10 10"/></svg>"#;
-        let err = parse(svg, Path::new("line.svg")).unwrap_err().to_string();
+    fn a_stroke_counts_as_the_area_it_paints() {
+        // A 10-long horizontal line, 2 wide, butt caps: a 10 × 2 rectangle.
+        let svg = br##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20">
+            <path fill="none" stroke="#00ff00" stroke-width="2" d="M5 10H15"/></svg>"##;
+        let doc = parse(svg, Path::new("line.svg")).unwrap();
         assert!(
-            err.contains("line.svg") && err.contains("stroke-only"),
+            (region_area(&doc.region) - 20.0).abs() < 1e-3,
+            "{}",
+            region_area(&doc.region)
+        );
+        assert_eq!(doc.fill.rgb, [0, 255, 0]);
+    }
+
+    #[test]
+    fn nothing_painted_is_an_error_that_names_the_file() {
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
+            <path fill="none" d="M0 0L10 10"/><text x="1" y="5">hi</text></svg>"#;
+        let err = parse(svg, Path::new("nothing.svg"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("nothing.svg") && err.contains("no filled geometry"),
             "{err}"
         );
+        assert!(err.contains("text"), "{err}");
     }
 }

@@ -1,14 +1,16 @@
-//! The merge (paper step 6, after Weiler–Atherton): one ring with a path per moving vertex.
+//! The merge (paper step 6, after Weiler–Atherton): rings with a path per moving vertex.
 //!
-//! Walking round the core, every stretch shared by A and B stays put, and every stretch a
-//! part is attached to is replaced by that part's moving vertices. The ring traces ∂A at t = 0
-//! (absorbed parts out, grown parts still on their C_in) and ∂B at t = 1.
+//! Walking round each ring of the core, every stretch shared by A and B stays put, and every
+//! stretch a part is attached to is replaced by that part's moving vertices. The rings trace ∂A
+//! at t = 0 (absorbed parts out, grown parts still on their C_in) and ∂B at t = 1. Islands are
+//! rings of their own.
 
-use crate::chains::{Border, Layout};
+use crate::chains::{Border, Layout, Outline};
 use crate::geometry::{Point, Ring};
+use crate::paths::island::IslandPaths;
 use crate::paths::PartPaths;
 
-/// One vertex of the morphing ring.
+/// One vertex of a morphing ring.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Track {
     /// A vertex that never moves.
@@ -20,38 +22,69 @@ pub enum Track {
         /// Index into that part's paths.
         index: usize,
     },
+    /// Vertex `index` of island `island`.
+    Island {
+        /// Index into the islands.
+        island: usize,
+        /// Index into that island's paths.
+        index: usize,
+    },
 }
 
-/// The ring as tracks, in order round the core.
-pub fn merge(layout: &Layout, parts: &[PartPaths]) -> Vec<Track> {
-    let mut tracks = Vec::new();
-    for run in &layout.runs {
-        match run.border {
-            Border::Shared => tracks.extend(
-                run.chain[..run.chain.len() - 1]
-                    .iter()
-                    .map(|&p| Track::Fixed(p)),
-            ),
-            Border::Part(i) => {
-                tracks.push(Track::Fixed(parts[i].v0));
-                tracks.extend(
-                    (0..parts[i].paths.len()).map(|index| Track::Moving { part: i, index }),
-                );
-            }
-        }
-    }
-    tracks
-}
-
-/// The ring at time `t`.
-pub fn ring_at(tracks: &[Track], parts: &[PartPaths], t: f64) -> Ring {
-    let sections: Vec<Vec<Point>> = parts.iter().map(|p| p.section_at(t)).collect();
-    tracks
+/// The rings as tracks, one list per outline of the layout.
+pub fn merge(layout: &Layout, parts: &[PartPaths], islands: &[IslandPaths]) -> Vec<Vec<Track>> {
+    layout
+        .rings
         .iter()
-        .map(|tr| match *tr {
-            Track::Fixed(p) => p,
-            // Section index 0 is v_I0; moving vertex k is at k + 1.
-            Track::Moving { part, index } => sections[part][index + 1],
+        .map(|outline| match outline {
+            Outline::Core(runs) => {
+                let mut tracks = Vec::new();
+                for run in runs {
+                    match run.border {
+                        Border::Shared => tracks.extend(
+                            run.chain[..run.chain.len() - 1]
+                                .iter()
+                                .map(|&p| Track::Fixed(p)),
+                        ),
+                        Border::Part(i) => {
+                            tracks.push(Track::Fixed(parts[i].v0));
+                            tracks.extend(
+                                (0..parts[i].paths.len())
+                                    .map(|index| Track::Moving { part: i, index }),
+                            );
+                        }
+                    }
+                }
+                tracks
+            }
+            &Outline::Island(i) => (0..islands[i].paths.len())
+                .map(|index| Track::Island { island: i, index })
+                .collect(),
+        })
+        .collect()
+}
+
+/// The rings at time `t`.
+pub fn rings_at(
+    rings: &[Vec<Track>],
+    parts: &[PartPaths],
+    islands: &[IslandPaths],
+    t: f64,
+) -> Vec<Ring> {
+    let sections: Vec<Vec<Point>> = parts.iter().map(|p| p.section_at(t)).collect();
+    let shapes: Vec<Ring> = islands.iter().map(|i| i.ring_at(t)).collect();
+    rings
+        .iter()
+        .map(|tracks| {
+            tracks
+                .iter()
+                .map(|tr| match *tr {
+                    Track::Fixed(p) => p,
+                    // Section index 0 is v_I0; moving vertex k is at k + 1.
+                    Track::Moving { part, index } => sections[part][index + 1],
+                    Track::Island { island, index } => shapes[island][index],
+                })
+                .collect()
         })
         .collect()
 }

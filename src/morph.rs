@@ -1,7 +1,7 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
 use crate::chains::Part;
-use crate::chains::{self, Border, Layout};
+use crate::chains::{self, Border, Layout, Outline};
 use crate::distance::{self, Split};
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{chain_length, ring_length};
@@ -10,6 +10,7 @@ use crate::geometry::Point;
 use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap, Overlap};
+use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 use kurbo::Vec2;
 
@@ -70,7 +71,9 @@ pub struct Morph {
     pub parts: Vec<PartPaths>,
     /// How each part's paths were chosen, indexed like `layout.parts`.
     pub choices: Vec<Choice>,
-    tracks: Vec<Track>,
+    /// Paths of every island, indexed like `layout.islands`.
+    pub islands: Vec<IslandPaths>,
+    tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
     pub offset: Vec2,
 }
@@ -97,8 +100,8 @@ impl Morph {
             offset = centroid(a) - centroid(b);
             ov = overlap(a, &translated(b, offset));
         }
-        let mut layout = chains::layout_with(&ov, !options.strict)?;
         let spacing = spacing(a, b, options.density)?;
+        let mut layout = chains::layout_with(&ov, !options.strict, 0.5 * spacing)?;
         resample(&mut layout, spacing);
         let splits: Vec<Split> = layout
             .parts
@@ -112,7 +115,12 @@ impl Morph {
             .enumerate()
             .map(|(i, (p, &split))| paths::build(p, split, choose(i, p), options.shape))
             .unzip();
-        let tracks = merge::merge(&layout, &parts);
+        let islands: Vec<IslandPaths> = layout
+            .islands
+            .iter()
+            .map(|i| IslandPaths::new(&i.ring, i.present_at_start))
+            .collect();
+        let tracks = merge::merge(&layout, &parts, &islands);
         Ok(Morph {
             a: a.clone(),
             b: b.clone(),
@@ -120,6 +128,7 @@ impl Morph {
             layout,
             parts,
             choices,
+            islands,
             tracks,
             offset,
         })
@@ -128,19 +137,19 @@ impl Morph {
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
     pub fn rings_at(&self, t: f64) -> Vec<Ring> {
         let t = t.clamp(0.0, 1.0);
-        let mut ring = merge::ring_at(&self.tracks, &self.parts, t);
+        let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, t);
         if self.offset != Vec2::ZERO {
             let back = -self.offset * t;
-            for p in ring.iter_mut() {
+            for p in rings.iter_mut().flatten() {
                 *p += back;
             }
         }
-        vec![ring]
+        rings
     }
 
-    /// Number of vertices of the morphing outline (the same at every t).
+    /// Number of vertices of all the morphing outlines together (the same at every t).
     pub fn vertex_count(&self) -> usize {
-        self.tracks.len()
+        self.tracks.iter().map(Vec::len).sum()
     }
 }
 
@@ -259,9 +268,20 @@ fn resample_part(part: &mut Part, spacing: f64) -> Split {
 }
 
 fn resample(layout: &mut Layout, spacing: f64) {
-    for run in layout.runs.iter_mut() {
-        if run.border == Border::Shared {
-            run.chain = resample_chain(&run.chain, spacing);
+    for outline in layout.rings.iter_mut() {
+        if let Outline::Core(runs) = outline {
+            for run in runs.iter_mut().filter(|r| r.border == Border::Shared) {
+                run.chain = resample_chain(&run.chain, spacing);
+            }
+        }
+    }
+    for island in layout.islands.iter_mut() {
+        let mut chain = island.ring.clone();
+        chain.push(island.ring[0]);
+        let mut r = resample_chain(&chain, spacing);
+        r.pop();
+        if r.len() >= 3 {
+            island.ring = r;
         }
     }
 }

@@ -168,6 +168,11 @@ impl Triangulation {
         None
     }
 
+    /// The triangles, as their corner points (counter-clockwise).
+    pub fn triangles(&self) -> impl Iterator<Item = [Point; 3]> + '_ {
+        self.tris.iter().map(|t| t.map(|v| self.pts[v]))
+    }
+
     /// The triangle that contains `p` (its boundary included, within rounding), if any.
     pub fn locate(&self, p: Point) -> Option<usize> {
         let mut best: Option<(f64, usize)> = None;

@@ -6,6 +6,7 @@
 //! part u = 1 − t (growing is absorbing played backwards).
 
 pub mod auto;
+pub mod island;
 pub mod midpoint;
 pub mod perimeter;
 pub mod projection;

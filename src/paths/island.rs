@@ -1,0 +1,125 @@
+//! Islands: outlines that grow from, or shrink to, a point inside them.
+//!
+//! An island of B (a component that does not touch the core), or a hole of B inside A, appears
+//! from a point; an island of A, or a hole of A that B fills, disappears into one. The point is
+//! the centre of the largest inscribed circle of the island's triangles (a cheap pole of
+//! inaccessibility); every vertex travels the shortest path inside the island from it, and at
+//! presence s the vertex is s·L_max along its path (or at its end): a front that spreads from
+//! the point at constant speed, clipped by the outline.
+
+use super::VertexPath;
+use crate::geometry::geodesic::Triangulation;
+use crate::geometry::polygon::cross;
+use crate::geometry::{Point, Ring};
+
+/// The paths of one island.
+#[derive(Clone, Debug)]
+pub struct IslandPaths {
+    /// The point it grows from or shrinks to.
+    pub pole: Point,
+    /// One path per vertex, from the pole to the vertex.
+    pub paths: Vec<VertexPath>,
+    /// Whole at t = 0 (and a point at t = 1), or the other way round.
+    pub present_at_start: bool,
+}
+
+impl IslandPaths {
+    /// Builds the paths of a (resampled) island outline.
+    pub fn new(ring: &Ring, present_at_start: bool) -> IslandPaths {
+        let tri = Triangulation::new(ring);
+        let pole = tri
+            .as_ref()
+            .and_then(|t| t.pole())
+            .unwrap_or_else(|| centroid(ring));
+        let walks: Vec<Vec<Point>> = ring
+            .iter()
+            .map(|&v| {
+                tri.as_ref()
+                    .and_then(|t| t.shortest_path_between(pole, v))
+                    .filter(|w| w.len() >= 2)
+                    .unwrap_or_else(|| vec![pole, v])
+            })
+            .collect();
+        let lens: Vec<f64> = walks
+            .iter()
+            .map(|w| crate::geometry::polygon::chain_length(w))
+            .collect();
+        let lmax = lens.iter().copied().fold(0.0f64, f64::max).max(1e-300);
+        let paths = walks
+            .into_iter()
+            .zip(&lens)
+            .map(|(w, &l)| VertexPath::new(w, &[(0.0, 0.0), (l / lmax, 1.0), (1.0, 1.0)]))
+            .collect();
+        IslandPaths {
+            pole,
+            paths,
+            present_at_start,
+        }
+    }
+
+    /// The outline at morph time `t`.
+    pub fn ring_at(&self, t: f64) -> Ring {
+        let s = if self.present_at_start { 1.0 - t } else { t };
+        self.paths.iter().map(|p| p.at(s)).collect()
+    }
+}
+
+fn centroid(ring: &Ring) -> Point {
+    let n = ring.len().max(1) as f64;
+    let (x, y) = ring.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
+    Point::new(x / n, y / n)
+}
+
+impl Triangulation {
+    /// The incentre of the triangle with the largest inscribed circle.
+    pub fn pole(&self) -> Option<Point> {
+        self.triangles()
+            .map(|[a, b, c]| {
+                let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
+                let per = la + lb + lc;
+                let r = if per > 0.0 {
+                    cross(a, b, c).abs() / per
+                } else {
+                    0.0
+                };
+                let centre = if per > 0.0 {
+                    Point::new(
+                        (la * a.x + lb * b.x + lc * c.x) / per,
+                        (la * a.y + lb * b.y + lc * c.y) / per,
+                    )
+                } else {
+                    a
+                };
+                (r, centre)
+            })
+            .max_by(|x, y| x.0.total_cmp(&y.0))
+            .map(|(_, c)| c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_square_island_grows_from_its_centre() {
+        let ring: Ring = [(0.0, 0.0), (2.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)]
+            .iter()
+            .map(|&(x, y)| Point::new(x, y))
+            .collect();
+        let island = IslandPaths::new(&ring, false);
+        // The pole lies well inside.
+        assert!(
+            island.pole.x > 0.5
+                && island.pole.x < 3.5
+                && island.pole.y > 0.5
+                && island.pole.y < 3.5
+        );
+        assert!(island.ring_at(0.0).iter().all(|p| *p == island.pole));
+        assert_eq!(island.ring_at(1.0), ring);
+        let half = island.ring_at(0.5);
+        assert!(half
+            .iter()
+            .all(|p| p.x >= -1e-9 && p.x <= 4.0 + 1e-9 && p.y >= -1e-9 && p.y <= 4.0 + 1e-9));
+    }
+}
