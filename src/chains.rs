@@ -118,20 +118,53 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     if ov.core.is_empty() {
         return Err(Error::NoCrossing("the shapes do not overlap".into()));
     }
-    let sliver = |s: &Vec<Ring>| {
-        let area: f64 = s.iter().map(|r| signed_area(r)).sum::<f64>().abs();
+    let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
+    let core_edges: std::collections::HashSet<(Key, Key)> = core_rings
+        .iter()
+        .flat_map(|r| (0..r.len()).map(move |i| edge_key(r[i], r[(i + 1) % r.len()])))
+        .collect();
+    // A sliver runs along the core: thin, and sharing outline with it (a thin island is real).
+    // The thinnest go first, as long as all dropped stay under 0.2 % of the drawing's area.
+    let area_of = |s: &Vec<Ring>| s.iter().map(|r| signed_area(r)).sum::<f64>().abs();
+    let thin = |s: &Vec<Ring>| {
         let perimeter: f64 = s
             .iter()
             .map(|r| crate::geometry::polygon::ring_length(r))
             .sum();
-        2.0 * area < min_width * perimeter
+        let touches = s.iter().any(|r| {
+            (0..r.len()).any(|i| core_edges.contains(&edge_key(r[i], r[(i + 1) % r.len()])))
+        });
+        touches && 2.0 * area_of(s) < min_width * perimeter
     };
-    let all: Vec<(PartKind, &Vec<Ring>)> = ov
+    let every: Vec<(PartKind, &Vec<Ring>)> = ov
         .absorbed
         .iter()
         .map(|s| (PartKind::Absorbed, s))
         .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
-        .filter(|(_, s)| !sliver(s))
+        .collect();
+    let total: f64 = ov.core.iter().map(area_of).sum::<f64>()
+        + every.iter().map(|(_, s)| area_of(s)).sum::<f64>();
+    let mut thin_ones: Vec<(f64, usize)> = every
+        .iter()
+        .enumerate()
+        .filter(|(_, (_, s))| thin(s))
+        .map(|(i, (_, s))| (area_of(s), i))
+        .collect();
+    thin_ones.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut dropped = vec![false; every.len()];
+    let mut budget = 0.002 * total;
+    for (area, i) in thin_ones {
+        if area > budget {
+            break;
+        }
+        budget -= area;
+        dropped[i] = true;
+    }
+    let all: Vec<(PartKind, &Vec<Ring>)> = every
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !dropped[*i])
+        .map(|(_, p)| *p)
         .collect();
     // Every edge of every part outline (holes included), by owner.
     let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
@@ -142,7 +175,6 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             }
         }
     }
-    let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
     let labels: Vec<Vec<Option<usize>>> = core_rings
         .iter()
         .map(|r| {
@@ -172,10 +204,6 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             "one shape lies inside the other without their outlines crossing".into(),
         ));
     }
-    let core_edges: std::collections::HashSet<(Key, Key)> = core_rings
-        .iter()
-        .flat_map(|r| (0..r.len()).map(move |i| edge_key(r[i], r[(i + 1) % r.len()])))
-        .collect();
     let mut layout = Layout {
         rings: Vec::new(),
         parts: Vec::new(),
@@ -213,7 +241,24 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
                     .filter(|h| !core_ring_edges(ring).contains(&edge_key(h[0], h[1])))
                     .cloned()
                     .collect();
-                let (part, mut run) = slit_part(ring, &shape[0], &others, kind);
+                let (part, mut run) = match pinch(ring, &shape[0]) {
+                    // The part's outline runs round the core ring itself, touching itself at one
+                    // vertex: the core ring is attached whole, from that vertex round to it.
+                    Some(v) => {
+                        let n = ring.len();
+                        let c_in: Vec<Point> = (0..=n).map(|k| ring[(v + k) % n]).collect();
+                        let mut c_out = outer_chain(&shape[0], &c_in, &core_edges)?;
+                        if !others.is_empty() {
+                            c_out = splice_holes(c_out, &others, signed_area(&shape[0]));
+                        }
+                        let run = Run {
+                            border: Border::Part(0),
+                            chain: c_in.clone(),
+                        };
+                        (Part { kind, c_out, c_in }, run)
+                    }
+                    None => slit_part(ring, &shape[0], &others, kind),
+                };
                 layout.parts.push(part);
                 run.border = Border::Part(layout.parts.len() - 1);
                 layout.rings.push(Outline::Core(vec![run]));
@@ -313,6 +358,21 @@ fn slit_part(core: &Ring, outer: &Ring, other_holes: &[Ring], kind: PartKind) ->
         chain: c_in.clone(),
     };
     (Part { kind, c_out, c_in }, run)
+}
+
+/// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
+fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
+    let edges = core_ring_edges(core);
+    let n = outline.len();
+    if !(0..n).any(|i| edges.contains(&edge_key(outline[i], outline[(i + 1) % n]))) {
+        return None;
+    }
+    let mut seen: HashMap<Key, usize> = HashMap::new();
+    for p in outline {
+        *seen.entry(key(*p)).or_default() += 1;
+    }
+    core.iter()
+        .position(|p| seen.get(&key(*p)).is_some_and(|&c| c >= 2))
 }
 
 fn core_ring_edges(ring: &Ring) -> std::collections::HashSet<(Key, Key)> {

@@ -101,7 +101,12 @@ impl Morph {
             ov = overlap(a, &translated(b, offset));
         }
         let spacing = spacing(a, b, options.density)?;
-        let mut layout = chains::layout_with(&ov, !options.strict, 0.5 * spacing)?;
+        // Slivers are as thin as flattening error: a few times its tolerance, at most a quarter
+        // of the spacing.
+        let diag = crate::geometry::polygon::bbox(a.iter().chain(b.iter()).flatten().flatten())
+            .map_or(0.0, |r| r.width().hypot(r.height()));
+        let min_width = (4.0 * crate::geometry::flatten::tolerance_for(diag)).min(0.25 * spacing);
+        let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
         resample(&mut layout, spacing);
         let splits: Vec<Split> = layout
             .parts

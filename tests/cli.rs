@@ -311,3 +311,85 @@ fn frames_are_written_at_the_requested_size() {
     // Something is drawn: some pixel is opaque.
     assert!(png.pixels().iter().any(|p| p.alpha() == 255));
 }
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+#[test]
+fn nan_and_huge_coordinates_are_reported() {
+    let dir = scratch("numbers");
+    let huge = write(
+        &dir,
+        "huge.svg",
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><path d="M0 0L1e30 0L0 1e30Z"/></svg>"#,
+    );
+    fails_cleanly(&corpus("synthetic/square.svg"), &huge, 1, &["huge.svg"]);
+    let nan = write(
+        &dir,
+        "nan.svg",
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><path d="M0 0LNaN 0L0 5Z"/></svg>"#,
+    );
+    fails_cleanly(&corpus("synthetic/square.svg"), &nan, 1, &["nan.svg"]);
+}
+
+#[test]
+fn a_file_over_the_size_limit_is_refused_before_reading() {
+    let dir = scratch("big");
+    let p = dir.join("big.svg");
+    let f = std::fs::File::create(&p).unwrap();
+    // A sparse file: no disk is used.
+    f.set_len(svgmorph::input::MAX_FILE_SIZE + 1).unwrap();
+    fails_cleanly(
+        &corpus("synthetic/square.svg"),
+        p.to_str().unwrap(),
+        1,
+        &["big.svg", "over the limit"],
+    );
+}
+
+#[test]
+fn deep_nesting_fails_cleanly_or_morphs() {
+    let dir = scratch("deep");
+    for depth in [200, 5000] {
+        let svg = format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200">{}<rect x="50" y="50" width="80" height="80"/>{}</svg>"#,
+            "<g>".repeat(depth),
+            "</g>".repeat(depth)
+        );
+        let f = write(&dir, &format!("deep-{depth}.svg"), &svg);
+        let o = svgmorph(&[&f, &corpus("synthetic/square.svg"), "-o", "-"]);
+        let err = stderr(&o);
+        assert!(
+            o.status.code() == Some(0) || (o.status.code() == Some(1) && err.contains("deep-")),
+            "{depth}: {err}"
+        );
+        assert!(
+            !err.contains("panicked") && !err.contains("overflow"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn a_self_intersecting_ring_is_read_by_its_fill_rule() {
+    // The bowtie: two triangles under nonzero, as a renderer draws it.
+    let o = svgmorph(&[
+        &corpus("synthetic/bowtie.svg"),
+        &corpus("synthetic/bowtie.svg"),
+        "-o",
+        "-",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let doc = usvg::roxmltree::Document::parse(&text).unwrap();
+    let d = doc
+        .descendants()
+        .find(|n| n.has_tag_name("path"))
+        .unwrap()
+        .attribute("d")
+        .unwrap();
+    assert_eq!(d.matches('M').count(), 2, "two triangles: {d}");
+}

@@ -1,0 +1,164 @@
+//! Property tests over random polygons, degenerate and touching ones included: a morph never
+//! panics, and when it succeeds its end frames trace the inputs and its structure is constant.
+//! Every input this ever broke on is kept below as a literal regression test.
+
+use proptest::prelude::*;
+use svgmorph::geometry::{Point, Region};
+use svgmorph::quality::{frames_at, summarize};
+use svgmorph::{Morph, Options};
+
+/// A star-shaped polygon around (cx, cy): sorted angles, radii in [r0, r1].
+fn star(cx: f64, cy: f64, angles: &[f64], radii: &[f64]) -> Region {
+    let mut a: Vec<f64> = angles.to_vec();
+    a.sort_by(f64::total_cmp);
+    let ring: Vec<Point> = a
+        .iter()
+        .zip(radii)
+        .map(|(&t, &r)| Point::new(cx + r * t.cos(), cy + r * t.sin()))
+        .collect();
+    vec![vec![ring]]
+}
+
+fn check(a: &Region, b: &Region) -> Result<(), String> {
+    let m = match Morph::new(a, b, &Options::default()) {
+        Ok(m) => m,
+        Err(e) => {
+            let msg = e.to_string();
+            return if msg.is_empty() || msg.contains('\n') {
+                Err(format!("bad message {msg:?}"))
+            } else {
+                Ok(())
+            };
+        }
+    };
+    let s = summarize(&m, &frames_at(&m, &[0.0, 0.37, 1.0]));
+    if !s.constant_structure {
+        return Err("structure changes".into());
+    }
+    if s.start_error > 0.01 || s.end_error > 0.01 {
+        return Err(format!("ends off: {s:?}"));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, .. ProptestConfig::default() })]
+
+    #[test]
+    fn random_stars_morph_or_fail_cleanly(
+        n in 3usize..24,
+        m in 3usize..24,
+        angles_a in prop::collection::vec(0.0f64..std::f64::consts::TAU, 24),
+        angles_b in prop::collection::vec(0.0f64..std::f64::consts::TAU, 24),
+        radii_a in prop::collection::vec(5.0f64..60.0, 24),
+        radii_b in prop::collection::vec(5.0f64..60.0, 24),
+        dx in -80.0f64..80.0,
+        dy in -80.0f64..80.0,
+    ) {
+        let a = star(100.0, 100.0, &angles_a[..n], &radii_a[..n]);
+        let b = star(100.0 + dx, 100.0 + dy, &angles_b[..m], &radii_b[..m]);
+        prop_assert!(check(&a, &b).is_ok(), "{:?}", check(&a, &b));
+    }
+
+    #[test]
+    fn polygons_sharing_vertices_morph_or_fail_cleanly(
+        n in 3usize..16,
+        angles in prop::collection::vec(0.0f64..std::f64::consts::TAU, 16),
+        radii in prop::collection::vec(5.0f64..60.0, 16),
+        keep in prop::collection::vec(any::<bool>(), 16),
+        scale in 0.3f64..1.7,
+    ) {
+        // B keeps some of A's vertices exactly and scales the others: touching outlines.
+        let a = star(100.0, 100.0, &angles[..n], &radii[..n]);
+        let rb: Vec<f64> = radii[..n].iter().zip(&keep).map(|(&r, &k)| if k { r } else { r * scale }).collect();
+        let b = star(100.0, 100.0, &angles[..n], &rb);
+        prop_assert!(check(&a, &b).is_ok(), "{:?}", check(&a, &b));
+    }
+}
+
+#[test]
+fn degenerate_inputs_do_not_panic() {
+    let p = |x: f64, y: f64| Point::new(x, y);
+    let square: Region = vec![vec![vec![
+        p(0.0, 0.0),
+        p(10.0, 0.0),
+        p(10.0, 10.0),
+        p(0.0, 10.0),
+    ]]];
+    let cases: Vec<Region> = vec![
+        vec![],
+        vec![vec![vec![p(1.0, 1.0), p(1.0, 1.0), p(1.0, 1.0)]]],
+        vec![vec![vec![p(0.0, 0.0), p(5.0, 0.0), p(10.0, 0.0)]]],
+        vec![vec![vec![
+            p(0.0, 0.0),
+            p(10.0, 10.0),
+            p(10.0, 0.0),
+            p(0.0, 10.0),
+        ]]],
+        vec![vec![vec![
+            p(0.0, 0.0),
+            p(10.0, 0.0),
+            p(10.0, 10.0),
+            p(0.0, 10.0),
+        ]]],
+        vec![vec![vec![
+            p(10.0, 0.0),
+            p(20.0, 0.0),
+            p(20.0, 10.0),
+            p(10.0, 10.0),
+        ]]],
+        vec![vec![vec![p(10.0, 10.0), p(20.0, 10.0), p(20.0, 20.0)]]],
+        vec![vec![vec![
+            p(5.0, 5.0),
+            p(5.0 + 1e-9, 5.0),
+            p(5.0, 5.0 + 1e-9),
+        ]]],
+    ];
+    for b in &cases {
+        assert!(check(&square, b).is_ok(), "{b:?}: {:?}", check(&square, b));
+        assert!(check(b, &square).is_ok(), "{b:?}: {:?}", check(b, &square));
+    }
+}
+
+/// Found by `polygons_sharing_vertices_morph_or_fail_cleanly`: a thin triangle and a smaller one
+/// sharing one vertex, overlapping in a sliver.
+#[test]
+fn regression_thin_triangles_sharing_a_vertex() {
+    let angles = [2.968384524912476, 0.0, 6.053286072350829];
+    let a = star(100.0, 100.0, &angles, &[5.0, 5.0, 5.0]);
+    let b = star(100.0, 100.0, &angles, &[1.5, 1.5, 5.0]);
+    assert_eq!(check(&a, &b), Ok(()));
+}
+
+/// Found by `polygons_sharing_vertices_morph_or_fail_cleanly`: a polygon with a repeated vertex
+/// and a long spike, scaled by 0.98: the part along the spike is thin but not a sliver (4 % of
+/// the area), so it must not be dropped.
+#[test]
+fn regression_thin_spike_is_not_a_sliver() {
+    let angles = [
+        0.0,
+        0.0,
+        5.547007438260779,
+        5.772884386235771,
+        5.210028074521939,
+    ];
+    let ra = [5.0, 5.0, 5.0, 5.0, 50.1050993746438];
+    let rb: Vec<f64> = ra.iter().map(|r| r * 0.9813860138430733).collect();
+    assert_eq!(
+        check(
+            &star(100.0, 100.0, &angles, &ra),
+            &star(100.0, 100.0, &angles, &rb)
+        ),
+        Ok(())
+    );
+}
+
+/// Found by the same property: a smaller triangle inside a thin one, touching it at a vertex,
+/// makes a part that runs round the whole core and touches itself there.
+#[test]
+fn regression_part_round_the_core_touching_itself() {
+    let angles = [2.968384524912476, 0.0, 6.053286072350829];
+    let a = star(100.0, 100.0, &angles, &[5.0, 5.0, 5.0]);
+    let b = star(100.0, 100.0, &angles, &[0.5, 0.5, 5.0]);
+    assert_eq!(check(&a, &b), Ok(()));
+}
