@@ -142,8 +142,20 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         .map(|s| (PartKind::Absorbed, s))
         .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
         .collect();
-    let total: f64 = ov.core.iter().map(area_of).sum::<f64>()
-        + every.iter().map(|(_, s)| area_of(s)).sum::<f64>();
+    // Budgets per side: what A loses to dropped absorbed slivers is measured against A.
+    let core_area: f64 = ov.core.iter().map(area_of).sum();
+    let side_area = |k: PartKind| {
+        core_area
+            + every
+                .iter()
+                .filter(|(kk, _)| *kk == k)
+                .map(|(_, s)| area_of(s))
+                .sum::<f64>()
+    };
+    let mut budget = [
+        0.002 * side_area(PartKind::Absorbed),
+        0.002 * side_area(PartKind::Grown),
+    ];
     let mut thin_ones: Vec<(f64, usize)> = every
         .iter()
         .enumerate()
@@ -152,20 +164,33 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         .collect();
     thin_ones.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut dropped = vec![false; every.len()];
-    let mut budget = 0.002 * total;
     for (area, i) in thin_ones {
-        if area > budget {
-            break;
+        let side = usize::from(every[i].0 == PartKind::Grown);
+        if area <= budget[side] {
+            budget[side] -= area;
+            dropped[i] = true;
         }
-        budget -= area;
-        dropped[i] = true;
     }
-    let all: Vec<(PartKind, &Vec<Ring>)> = every
+    let kept: Vec<(PartKind, &Vec<Ring>)> = every
         .iter()
         .enumerate()
         .filter(|(i, _)| !dropped[*i])
         .map(|(_, p)| *p)
         .collect();
+    // A part attached along several stretches is cut into parts attached along one each.
+    let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
+    for (kind, shape) in kept {
+        if shape.len() == 1 {
+            pieces.extend(
+                cut_apart(&shape[0], &core_edges)
+                    .into_iter()
+                    .map(|r| (kind, vec![r])),
+            );
+        } else {
+            pieces.push((kind, shape.clone()));
+        }
+    }
+    let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
     // Every edge of every part outline (holes included), by owner.
     let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
     for (i, (_, shape)) in all.iter().enumerate() {
@@ -358,6 +383,84 @@ fn slit_part(core: &Ring, outer: &Ring, other_holes: &[Ring], kind: PartKind) ->
         chain: c_in.clone(),
     };
     (Part { kind, c_out, c_in }, run)
+}
+
+/// Cuts a part attached to the core along several stretches into parts attached along one
+/// each. Between the first two stretches of outline the part has outside the core (C_out), it
+/// is cut along the shortest path inside it from the nearest pair of their vertices: one side
+/// keeps the core stretch between them, the other the rest, cut again until one stretch is left.
+/// The cut belongs to the C_out of both sides: at t = 0 it is a slit of no width, and as the
+/// two sides sink into their own stretches of core, the part parts along it.
+fn cut_apart(ring: &Ring, core_edges: &std::collections::HashSet<(Key, Key)>) -> Vec<Ring> {
+    cut_apart_at(ring, core_edges, 0)
+}
+
+fn cut_apart_at(
+    ring: &Ring,
+    core_edges: &std::collections::HashSet<(Key, Key)>,
+    depth: usize,
+) -> Vec<Ring> {
+    let n = ring.len();
+    if depth > 64 {
+        return vec![ring.clone()];
+    }
+    let on_core = |i: usize| core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]));
+    // Outside stretches as (first vertex, last vertex), walking forward.
+    let Some(start) = (0..n).find(|&i| on_core(i) && !on_core((i + 1) % n)) else {
+        return vec![ring.clone()];
+    };
+    let mut outs = Vec::new();
+    let mut i = (start + 1) % n;
+    for _ in 0..n {
+        if !on_core(i) {
+            let s = i;
+            while !on_core(i) {
+                i = (i + 1) % n;
+            }
+            outs.push((s, i));
+        } else {
+            i = (i + 1) % n;
+        }
+        if i == (start + 1) % n {
+            break;
+        }
+    }
+    if outs.len() < 2 {
+        return vec![ring.clone()];
+    }
+    let interior = |(s, e): (usize, usize)| {
+        let len = (e + n - s) % n;
+        (1..len).map(move |k| (s + k) % n)
+    };
+    let (a, b) = (outs[0], outs[1]);
+    let mut best: Option<(f64, usize, usize)> = None;
+    for x in interior(a) {
+        for y in interior(b) {
+            let d = ring[x].distance_squared(ring[y]);
+            if best.is_none_or(|(bd, _, _)| d < bd) {
+                best = Some((d, x, y));
+            }
+        }
+    }
+    let Some((_, x, y)) = best else {
+        return vec![ring.clone()];
+    };
+    let cut = crate::geometry::geodesic::Triangulation::new(ring)
+        .and_then(|t| t.shortest_path(x, y))
+        .unwrap_or_else(|| vec![ring[x], ring[y]]);
+    let inner: Vec<Point> = cut[1..cut.len() - 1].to_vec();
+    // One side: x forward to y, back along the cut; the other: y forward to x, along the cut.
+    let mut one: Ring = (0..=(y + n - x) % n).map(|k| ring[(x + k) % n]).collect();
+    one.extend(inner.iter().rev());
+    let mut other: Ring = (0..=(x + n - y) % n).map(|k| ring[(y + k) % n]).collect();
+    other.extend(inner.iter());
+    // Each side must be smaller, or the cut did not separate anything.
+    if one.len() >= n + inner.len() || other.len() >= n + inner.len() {
+        return vec![ring.clone()];
+    }
+    let mut out = cut_apart_at(&one, core_edges, depth + 1);
+    out.extend(cut_apart_at(&other, core_edges, depth + 1));
+    out
 }
 
 /// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
