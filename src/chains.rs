@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Ring};
 use crate::overlap::Overlap;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Whether a part sinks into the core or grows out of it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -177,12 +177,22 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         .filter(|(i, _)| !dropped[*i])
         .map(|(_, p)| *p)
         .collect();
+    // Points where the core touches itself (or two of its components touch).
+    let mut seen: HashMap<Key, usize> = HashMap::new();
+    for p in core_rings.iter().flat_map(|r| r.iter()) {
+        *seen.entry(key(*p)).or_default() += 1;
+    }
+    let pinches: std::collections::HashSet<Key> = seen
+        .into_iter()
+        .filter(|&(_, c)| c > 1)
+        .map(|(k, _)| k)
+        .collect();
     // A part attached along several stretches is cut into parts attached along one each.
     let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
     for (kind, shape) in kept {
         if shape.len() == 1 {
             pieces.extend(
-                cut_apart(&shape[0], &core_edges)
+                cut_apart(&shape[0], &core_edges, &pinches)
                     .into_iter()
                     .map(|r| (kind, vec![r])),
             );
@@ -391,13 +401,14 @@ fn slit_part(core: &Ring, outer: &Ring, other_holes: &[Ring], kind: PartKind) ->
 /// keeps the core stretch between them, the other the rest, cut again until one stretch is left.
 /// The cut belongs to the C_out of both sides: at t = 0 it is a slit of no width, and as the
 /// two sides sink into their own stretches of core, the part parts along it.
-fn cut_apart(ring: &Ring, core_edges: &std::collections::HashSet<(Key, Key)>) -> Vec<Ring> {
-    cut_apart_at(ring, core_edges, 0)
+fn cut_apart(ring: &Ring, core_edges: &HashSet<(Key, Key)>, pinches: &HashSet<Key>) -> Vec<Ring> {
+    cut_apart_at(ring, core_edges, pinches, 0)
 }
 
 fn cut_apart_at(
     ring: &Ring,
-    core_edges: &std::collections::HashSet<(Key, Key)>,
+    core_edges: &HashSet<(Key, Key)>,
+    pinches: &HashSet<Key>,
     depth: usize,
 ) -> Vec<Ring> {
     let n = ring.len();
@@ -425,8 +436,40 @@ fn cut_apart_at(
             break;
         }
     }
+    if outs.len() == 1 {
+        // One outside stretch, but the core stretch passes a point where the core touches
+        // itself: two stretches of the core that meet there. Cut from that point.
+        let (s0, e0) = outs[0];
+        let inside = |i: usize| on_core((i + n - 1) % n) && on_core(i);
+        let Some(q) = (0..n).find(|&i| inside(i) && pinches.contains(&key(ring[i]))) else {
+            return vec![ring.clone()];
+        };
+        let len = (e0 + n - s0) % n;
+        if len < 2 {
+            let mut r = ring.clone();
+            r.insert(s0 + 1, ring[s0].midpoint(ring[(s0 + 1) % n]));
+            return cut_apart_at(&r, core_edges, pinches, depth + 1);
+        }
+        let o = (1..len)
+            .map(|k| (s0 + k) % n)
+            .min_by(|&a, &b| {
+                ring[a]
+                    .distance_squared(ring[q])
+                    .total_cmp(&ring[b].distance_squared(ring[q]))
+            })
+            .unwrap_or(s0);
+        return split_along(ring, o, q, core_edges, pinches, depth);
+    }
     if outs.len() < 2 {
         return vec![ring.clone()];
+    }
+    // A single-edge stretch gets its midpoint as a vertex to cut from.
+    for &(s, e) in &outs[..2] {
+        if (e + n - s) % n < 2 {
+            let mut r = ring.clone();
+            r.insert(s + 1, ring[s].midpoint(ring[(s + 1) % n]));
+            return cut_apart_at(&r, core_edges, pinches, depth + 1);
+        }
     }
     let interior = |(s, e): (usize, usize)| {
         let len = (e + n - s) % n;
@@ -445,6 +488,20 @@ fn cut_apart_at(
     let Some((_, x, y)) = best else {
         return vec![ring.clone()];
     };
+    split_along(ring, x, y, core_edges, pinches, depth)
+}
+
+/// Splits a ring along the shortest path inside it between its vertices `x` and `y`, and cuts
+/// the two sides further.
+fn split_along(
+    ring: &Ring,
+    x: usize,
+    y: usize,
+    core_edges: &HashSet<(Key, Key)>,
+    pinches: &HashSet<Key>,
+    depth: usize,
+) -> Vec<Ring> {
+    let n = ring.len();
     let cut = crate::geometry::geodesic::Triangulation::new(ring)
         .and_then(|t| t.shortest_path(x, y))
         .unwrap_or_else(|| vec![ring[x], ring[y]]);
@@ -455,11 +512,15 @@ fn cut_apart_at(
     let mut other: Ring = (0..=(x + n - y) % n).map(|k| ring[(y + k) % n]).collect();
     other.extend(inner.iter());
     // Each side must be smaller, or the cut did not separate anything.
-    if one.len() >= n + inner.len() || other.len() >= n + inner.len() {
+    if one.len() >= n + inner.len()
+        || other.len() >= n + inner.len()
+        || one.len() < 3
+        || other.len() < 3
+    {
         return vec![ring.clone()];
     }
-    let mut out = cut_apart_at(&one, core_edges, depth + 1);
-    out.extend(cut_apart_at(&other, core_edges, depth + 1));
+    let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
+    out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
     out
 }
 

@@ -14,6 +14,10 @@ use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 use kurbo::Vec2;
 
+/// The largest share of a shape's area by which an end frame may differ from it (resampling
+/// error on small details); a morph beyond it is refused.
+pub const END_TOLERANCE: f64 = 0.01;
+
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
 
@@ -126,7 +130,7 @@ impl Morph {
             .map(|i| IslandPaths::new(&i.ring, i.present_at_start))
             .collect();
         let tracks = merge::merge(&layout, &parts, &islands);
-        Ok(Morph {
+        let morph = Morph {
             a: a.clone(),
             b: b.clone(),
             overlap: ov,
@@ -136,7 +140,28 @@ impl Morph {
             islands,
             tracks,
             offset,
-        })
+        };
+        morph.check_ends()?;
+        Ok(morph)
+    }
+
+    /// Refuses a morph whose end frames do not trace the inputs (beyond resampling error): a
+    /// wrong animation is worse than a clear error.
+    fn check_ends(&self) -> Result<()> {
+        use crate::geometry::polygon::region_area;
+        use i_overlay::core::overlay_rule::OverlayRule;
+        for (t, target, name) in [(0.0, &self.a, "source"), (1.0, &self.b, "destination")] {
+            let rings: Region = self.rings_at(t).into_iter().map(|r| vec![r]).collect();
+            let off = crate::overlap::boolean_area(&rings, target, OverlayRule::Xor)
+                / region_area(target).max(1e-300);
+            if off > END_TOLERANCE {
+                return Err(Error::Unsupported(format!(
+                    "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
+                    100.0 * off
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
