@@ -17,3 +17,13 @@ cargo run --release --quiet --example filmstrip -- --methods perimeter,midpoint,
   examples/body.svg examples/tentacles.svg \
   $C/phosphor/butterfly-fill.svg $C/phosphor/alien-fill.svg \
   $C/synthetic/disc-a.svg $C/synthetic/disc-b.svg
+# Real-world icons: holes, several shapes, several overlaps.
+cargo run --release --quiet --example filmstrip -- docs/real-world.png \
+  $C/fontawesome/circle.svg $C/fontawesome/circle-plus.svg \
+  $C/fontawesome/cloud.svg $C/fontawesome/cloud-arrow-up.svg \
+  $C/fontawesome/droplet.svg $C/fontawesome/fire.svg \
+  $C/fontawesome/circle.svg $C/fontawesome/worm.svg \
+  $C/fontawesome/heart.svg $C/fontawesome/heart-pulse.svg \
+  $C/phosphor/butterfly-fill.svg $C/phosphor/alien-fill.svg \
+  $C/phosphor/hand-fist-fill.svg $C/phosphor/hand-fill.svg \
+  $C/synthetic/square.svg $C/synthetic/disc-big.svg

@@ -110,6 +110,11 @@ impl Morph {
         let diag = crate::geometry::polygon::bbox(a.iter().chain(b.iter()).flatten().flatten())
             .map_or(0.0, |r| r.width().hypot(r.height()));
         let min_width = (4.0 * crate::geometry::flatten::tolerance_for(diag)).min(0.25 * spacing);
+        if ov.core.is_empty() && offset != Vec2::ZERO && options.offset.is_none() {
+            return Err(Error::NoCrossing(
+                "the shapes do not overlap, even centroid on centroid; choose where they meet with --offset DX,DY".into(),
+            ));
+        }
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
         resample(&mut layout, spacing);
         let splits: Vec<Split> = layout
