@@ -393,3 +393,20 @@ fn a_self_intersecting_ring_is_read_by_its_fill_rule() {
         .unwrap();
     assert_eq!(d.matches('M').count(), 2, "two triangles: {d}");
 }
+
+#[cfg(unix)]
+#[test]
+fn writing_to_a_device_writes_through_it() {
+    // Renaming a temporary file over /dev/null would replace the device with a file.
+    use std::os::unix::fs::FileTypeExt;
+    let (a, b) = (
+        corpus("synthetic/square.svg"),
+        corpus("synthetic/disc-a.svg"),
+    );
+    let o = svgmorph(&[&a, &b, "-o", "/dev/null"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::metadata("/dev/null")
+        .unwrap()
+        .file_type()
+        .is_char_device());
+}

@@ -58,11 +58,21 @@ pub fn default_decimals(size: f64) -> usize {
 
 /// Writes `data` to `path` through a temporary file in the same folder, then renames it, so
 /// that a failure never leaves a half-written or clobbered file.
+///
+/// A path that exists but is not a regular file (a device such as `/dev/null`, a pipe) is
+/// written in place: renaming over it would replace the device with a file.
 pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
     };
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(io)?;
+        return f.write_all(data).map_err(io);
+    }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
