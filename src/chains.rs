@@ -650,14 +650,7 @@ mod tests {
     use super::*;
     use crate::overlap::overlap;
 
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> crate::geometry::Region {
-        vec![vec![vec![
-            Point::new(x0, y0),
-            Point::new(x1, y0),
-            Point::new(x1, y1),
-            Point::new(x0, y1),
-        ]]]
-    }
+    use crate::geometry::rectangle as rect;
 
     #[test]
     fn two_rectangles_give_one_part_each_way() {

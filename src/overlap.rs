@@ -77,14 +77,7 @@ mod tests {
     use super::*;
     use crate::geometry::Point;
 
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Region {
-        vec![vec![vec![
-            Point::new(x0, y0),
-            Point::new(x1, y0),
-            Point::new(x1, y1),
-            Point::new(x0, y1),
-        ]]]
-    }
+    use crate::geometry::rectangle as rect;
 
     #[test]
     fn core_and_parts_add_up_to_the_inputs() {

@@ -17,6 +17,16 @@ pub type Ring = Vec<Point>;
 /// A region: a list of shapes, each an outer ring followed by its holes (i_overlay's layout).
 pub type Region = Vec<Vec<Ring>>;
 
+/// An axis-aligned rectangle as a region (handy for tests and examples).
+pub fn rectangle(x0: f64, y0: f64, x1: f64, y1: f64) -> Region {
+    vec![vec![vec![
+        Point::new(x0, y0),
+        Point::new(x1, y0),
+        Point::new(x1, y1),
+        Point::new(x0, y1),
+    ]]]
+}
+
 /// Converts a point into the array form that i_overlay takes.
 pub(crate) fn to_xy(p: Point) -> [f64; 2] {
     [p.x, p.y]

@@ -89,15 +89,7 @@ pub fn midpoint(part: &Part, split: Split) -> PartPaths {
             )
         })
         .collect();
-    PartPaths {
-        kind: part.kind,
-        v0: mm.ring[0],
-        v1: mm.ring[k + 1],
-        paths,
-        used: Used::Midpoint,
-        k0: mm.k0,
-        inside: Triangulation::new(&mm.ring).map(std::sync::Arc::new),
-    }
+    mm.part_paths(part, paths, Used::Midpoint, Triangulation::new(&mm.ring))
 }
 
 #[cfg(test)]

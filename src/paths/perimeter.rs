@@ -72,6 +72,25 @@ pub struct Matching {
 }
 
 impl Matching {
+    /// The part's paths for these moving-vertex paths, built by `used`.
+    pub(crate) fn part_paths(
+        &self,
+        part: &Part,
+        paths: Vec<VertexPath>,
+        used: super::Used,
+        inside: Option<Triangulation>,
+    ) -> PartPaths {
+        PartPaths {
+            kind: part.kind,
+            v0: self.ring[0],
+            v1: self.ring[self.k0 + self.k1 + 1],
+            paths,
+            used,
+            k0: self.k0,
+            inside: inside.map(std::sync::Arc::new),
+        }
+    }
+
     /// Builds the matching of a resampled part split into sides.
     pub fn new(part: &Part, split: Split) -> Matching {
         let (co, ci) = (&part.c_out, &part.c_in);
@@ -156,15 +175,12 @@ fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
         })
         .collect();
     let paths = level_timing(mm, walks);
-    PartPaths {
-        kind: part.kind,
-        v0: mm.ring[0],
-        v1: mm.ring[mm.k0 + mm.k1 + 1],
+    mm.part_paths(
+        part,
         paths,
-        used: super::Used::Perimeter(PathShape::Boundary),
-        k0: mm.k0,
-        inside: Triangulation::new(&mm.ring).map(std::sync::Arc::new),
-    }
+        super::Used::Perimeter(PathShape::Boundary),
+        Triangulation::new(&mm.ring),
+    )
 }
 
 /// Ring indices of the boundary walk from moving vertex `i` to its target.
@@ -283,15 +299,7 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
             VertexPath::new(w, &[(0.0, 0.0), (u0, 0.0), (u1, 1.0), (1.0, 1.0)])
         })
         .collect();
-    PartPaths {
-        kind: part.kind,
-        v0: mm.ring[0],
-        v1: mm.ring[k + 1],
-        paths,
-        used: super::Used::Perimeter(PathShape::Taut),
-        k0: mm.k0,
-        inside: tri.map(std::sync::Arc::new),
-    }
+    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Taut), tri)
 }
 
 #[cfg(test)]
