@@ -7,7 +7,7 @@
 //!
 //! svgmorph's rule. The part is matched as in Perimeter ([`Matching`]: the same targets, the
 //! same extras when C_in has more vertices). A C_out vertex o at level λ (its depth inside the
-//! part, see [`levels`]) has as partner the point of the other side's C_out at the same level,
+//! part, as Perimeter measures it) has as partner the point of the other side's C_out at the same level,
 //! and its path has exactly two elements: the half-line from o to the midpoint m(λ) of o and its
 //! partner, then from m(λ) to its target on C_in. Timing is Perimeter's front: the vertex waits
 //! until the front reaches its level, then travels its path while the front goes down to its
