@@ -116,7 +116,33 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
 /// shared with the core counting as shared outline.
 pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
     if ov.core.is_empty() {
-        return Err(Error::NoCrossing("the shapes do not overlap".into()));
+        if !(ov.absorbed.is_empty() || ov.grown.is_empty()) {
+            return Err(Error::NoCrossing("the shapes do not overlap".into()));
+        }
+        // One side is empty: everything grows from, or shrinks to, points.
+        let mut layout = Layout {
+            rings: Vec::new(),
+            parts: Vec::new(),
+            islands: Vec::new(),
+        };
+        for (kind, shape) in ov
+            .absorbed
+            .iter()
+            .map(|s| (PartKind::Absorbed, s))
+            .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
+        {
+            let mut chain = shape[0].clone();
+            chain.push(shape[0][0]);
+            let mut ring = splice_holes(chain, &shape[1..], signed_area(&shape[0]));
+            ring.pop();
+            layout.islands.push(Island {
+                kind,
+                ring,
+                present_at_start: kind == PartKind::Absorbed,
+            });
+            layout.rings.push(Outline::Island(layout.islands.len() - 1));
+        }
+        return Ok(layout);
     }
     let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
     let core_edges: std::collections::HashSet<(Key, Key)> = core_rings

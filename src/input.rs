@@ -47,8 +47,21 @@ pub struct Document {
     pub view_box: Rect,
     /// The paint of the first filled path.
     pub fill: Paint,
+    /// Each painted thing on its own, in document order: the fill and the stroke of every path.
+    pub shapes: Vec<Shape>,
     /// What was ignored on the way, one line each.
     pub warnings: Vec<String>,
+}
+
+/// One painted thing of a document: a path's fill, or its stroke's outline.
+#[derive(Clone, Debug)]
+pub struct Shape {
+    /// The element's id (`id:stroke` for a stroke), empty if it has none.
+    pub id: String,
+    /// Its area, in user units.
+    pub region: Region,
+    /// Its paint.
+    pub fill: Paint,
 }
 
 /// Reads and parses one SVG file.
@@ -88,6 +101,7 @@ pub fn parse(data: &[u8], path: &Path) -> Result<Document> {
         region: Vec::new(),
         view_box,
         fill: Paint::default(),
+        shapes: Vec::new(),
         warnings: unsupported_elements(&xml),
     };
     let mut walker = Walker {
@@ -160,12 +174,9 @@ impl Walker<'_> {
                 usvg::FillRule::NonZero => FillRule::NonZero,
                 usvg::FillRule::EvenOdd => FillRule::EvenOdd,
             };
-            if self.add(p.data(), abs, rule) && self.fill.is_none() {
-                self.fill = Some(paint_of(
-                    fill.paint(),
-                    fill.opacity().get() as f64,
-                    self.doc,
-                ));
+            if self.add(p.data(), abs, rule) {
+                let paint = paint_of(fill.paint(), fill.opacity().get() as f64, self.doc);
+                self.record(p.id(), paint);
             }
         }
         if let Some(stroke) = p.stroke() {
@@ -173,12 +184,15 @@ impl Walker<'_> {
             let scale = (abs.determinant().abs().sqrt() * 4.0).clamp(1.0, 1e4) as f32;
             match p.data().stroke(&stroke.to_tiny_skia(), scale) {
                 Some(outline) => {
-                    if self.add(&outline, abs, FillRule::NonZero) && self.fill.is_none() {
-                        self.fill = Some(paint_of(
-                            stroke.paint(),
-                            stroke.opacity().get() as f64,
-                            self.doc,
-                        ));
+                    if self.add(&outline, abs, FillRule::NonZero) {
+                        let paint =
+                            paint_of(stroke.paint(), stroke.opacity().get() as f64, self.doc);
+                        let id = if p.id().is_empty() {
+                            String::new()
+                        } else {
+                            format!("{}:stroke", p.id())
+                        };
+                        self.record(&id, paint);
                     }
                 }
                 None => self.warn("a stroke that could not be outlined is ignored"),
@@ -207,6 +221,20 @@ impl Walker<'_> {
         }
         self.shapes.push(region);
         true
+    }
+
+    /// Records the region just added as a shape of its own with this paint.
+    fn record(&mut self, id: &str, paint: Paint) {
+        if self.fill.is_none() {
+            self.fill = Some(paint);
+        }
+        if let Some(region) = self.shapes.last() {
+            self.doc.shapes.push(Shape {
+                id: id.to_string(),
+                region: region.clone(),
+                fill: paint,
+            });
+        }
     }
 
     fn warn(&mut self, w: &str) {
@@ -272,7 +300,12 @@ fn to_bez(path: &usvg::tiny_skia_path::Path, ts: Affine) -> BezPath {
 /// output viewBox, the union of the two viewBoxes so placed, so that neither shape is cut.
 pub fn place(a: &Document, b: &mut Document) -> Rect {
     let d = a.view_box.center() - b.view_box.center();
-    for ring in b.region.iter_mut().flatten() {
+    let shapes = b.shapes.iter_mut().map(|s| &mut s.region);
+    for ring in std::iter::once(&mut b.region)
+        .chain(shapes)
+        .flatten()
+        .flatten()
+    {
         for p in ring.iter_mut() {
             *p += d;
         }

@@ -62,6 +62,10 @@ struct Args {
     /// the shapes overlap. Without it, shapes that do not overlap are put centroid on centroid.
     #[arg(long, value_name = "DX,DY", value_parser = parse_offset, allow_hyphen_values = true)]
     offset: Option<(f64, f64)>,
+    /// How shapes pair up: union (each document one region), order (the i-th shape into the
+    /// i-th) or id (by element id); unmatched shapes grow from or shrink to a point.
+    #[arg(long, value_enum, default_value = "union")]
+    pair: Pairing,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
@@ -149,22 +153,24 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     let view_box = input::place(&a, &mut b);
-    let morph = Morph::new(
-        &a.region,
-        &b.region,
-        &Options {
-            density,
-            method: args.method,
-            shape: args.paths,
-            strict: args.strict,
-            offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
-        },
-    )
-    .map_err(|e| name_pair(e, args))?;
-    if args.explain {
-        explain(&morph);
+    let options = Options {
+        density,
+        method: args.method,
+        shape: args.paths,
+        strict: args.strict,
+        offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
+    };
+    let mut morphs: Vec<(Morph, (input::Paint, input::Paint))> = Vec::new();
+    for (ra, rb, fills) in pairs(&a, &b, args.pair) {
+        let m = Morph::new(&ra, &rb, &options).map_err(|e| name_pair(e, args))?;
+        morphs.push((m, fills));
     }
-    let fills = (a.fill, b.fill);
+    if args.explain {
+        for (m, _) in &morphs {
+            explain(m);
+        }
+    }
+    let layers: Vec<smil::Layer> = morphs.iter().map(|(m, f)| (m, *f)).collect();
     let decimals = args.precision.map_or_else(
         || output::default_decimals(view_box.width().max(view_box.height())),
         usize::from,
@@ -177,7 +183,7 @@ fn run(args: &Args) -> Result<(), Error> {
             easing: args.easing,
             decimals,
         };
-        let svg = smil::animated_svg(&morph, view_box, fills, &anim);
+        let svg = smil::animated_svg_layers(&layers, view_box, &anim);
         if out.as_os_str() == "-" {
             use std::io::Write;
             let mut so = std::io::stdout().lock();
@@ -193,9 +199,8 @@ fn run(args: &Args) -> Result<(), Error> {
     }
     if let Some(dir) = &args.frames {
         let written = frames::write_frames(
-            &morph,
+            &layers,
             view_box,
-            fills,
             dir,
             args.keyframes as usize,
             args.easing,
@@ -210,6 +215,72 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+/// How the shapes of the two documents are paired.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Pairing {
+    /// Each document is one region, drawn in the first shape's paint.
+    Union,
+    /// The i-th shape morphs into the i-th, each with its own paint.
+    Order,
+    /// Shapes with the same element id morph into each other, in the source's order.
+    Id,
+}
+
+type Region = svgmorph::geometry::Region;
+
+/// The pairs of regions to morph, with their paints. Unmatched shapes morph from or to
+/// nothing: they grow from, or shrink to, points inside them.
+fn pairs(
+    a: &input::Document,
+    b: &input::Document,
+    how: Pairing,
+) -> Vec<(Region, Region, (input::Paint, input::Paint))> {
+    let vanish = |s: &input::Shape| (s.region.clone(), Vec::new(), (s.fill, s.fill));
+    let appear = |s: &input::Shape| (Vec::new(), s.region.clone(), (s.fill, s.fill));
+    match how {
+        Pairing::Union => vec![(a.region.clone(), b.region.clone(), (a.fill, b.fill))],
+        Pairing::Order => {
+            let n = a.shapes.len().max(b.shapes.len());
+            (0..n)
+                .map(|i| match (a.shapes.get(i), b.shapes.get(i)) {
+                    (Some(x), Some(y)) => (x.region.clone(), y.region.clone(), (x.fill, y.fill)),
+                    (Some(x), None) => vanish(x),
+                    (None, Some(y)) => appear(y),
+                    (None, None) => unreachable!("i < max of both lengths"),
+                })
+                .collect()
+        }
+        Pairing::Id => {
+            let mut out = Vec::new();
+            let mut used = vec![false; b.shapes.len()];
+            for x in &a.shapes {
+                let hit = (!x.id.is_empty())
+                    .then(|| b.shapes.iter().position(|y| y.id == x.id))
+                    .flatten();
+                match hit {
+                    Some(j) if !used[j] => {
+                        used[j] = true;
+                        out.push((
+                            x.region.clone(),
+                            b.shapes[j].region.clone(),
+                            (x.fill, b.shapes[j].fill),
+                        ));
+                    }
+                    _ => out.push(vanish(x)),
+                }
+            }
+            out.extend(
+                b.shapes
+                    .iter()
+                    .zip(&used)
+                    .filter(|(_, u)| !**u)
+                    .map(|(y, _)| appear(y)),
+            );
+            out
+        }
+    }
 }
 
 /// Prints why each part got its method, to standard error.

@@ -96,11 +96,25 @@ impl Morph {
         options: &Options,
         choose: impl Fn(usize, &Part) -> Method,
     ) -> Result<Morph> {
+        // Read each region by its rings' winding (nonzero), as a renderer does.
+        let normal = |r: &Region| {
+            crate::overlap::boolean(
+                r,
+                &Vec::new(),
+                i_overlay::core::overlay_rule::OverlayRule::Subject,
+            )
+        };
+        let (a, b) = (&normal(a), &normal(b));
         // Where the shapes do not overlap, the destination is moved onto the source for the
         // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
         let mut offset = options.offset.unwrap_or(Vec2::ZERO);
         let mut ov = overlap(a, &translated(b, offset));
-        if ov.core.is_empty() && options.offset.is_none() && !options.strict {
+        if ov.core.is_empty()
+            && !a.is_empty()
+            && !b.is_empty()
+            && options.offset.is_none()
+            && !options.strict
+        {
             offset = centroid(a) - centroid(b);
             ov = overlap(a, &translated(b, offset));
         }
@@ -157,8 +171,12 @@ impl Morph {
         use i_overlay::core::overlay_rule::OverlayRule;
         for (t, target, name) in [(0.0, &self.a, "source"), (1.0, &self.b, "destination")] {
             let rings: Region = self.rings_at(t).into_iter().map(|r| vec![r]).collect();
-            let off = crate::overlap::boolean_area(&rings, target, OverlayRule::Xor)
-                / region_area(target).max(1e-300);
+            let area = region_area(target);
+            if area <= 0.0 {
+                // Nothing to trace: a shape that vanishes, or one that appears.
+                continue;
+            }
+            let off = crate::overlap::boolean_area(&rings, target, OverlayRule::Xor) / area;
             if off > END_TOLERANCE {
                 return Err(Error::Unsupported(format!(
                     "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",

@@ -410,3 +410,34 @@ fn writing_to_a_device_writes_through_it() {
         .file_type()
         .is_char_device());
 }
+
+fn data(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn shapes_pair_by_order_or_id_each_with_its_paint() {
+    let (a, b) = (data("three-shapes.svg"), data("two-shapes.svg"));
+    for (how, paths) in [("union", 1), ("order", 3), ("id", 3)] {
+        let o = svgmorph(&[&a, &b, "-o", "-", "--pair", how]);
+        assert!(o.status.success(), "{how}: {}", stderr(&o));
+        let text = String::from_utf8(o.stdout).unwrap();
+        let doc = usvg::roxmltree::Document::parse(&text).unwrap();
+        let n = doc.descendants().filter(|n| n.has_tag_name("path")).count();
+        assert_eq!(n, paths, "{how}");
+        if how == "id" {
+            // r (red square) becomes the orange disc; c (blue disc) the light blue square; the
+            // green extra shrinks away in its own colour.
+            assert!(
+                text.contains("#cc0000") && text.contains("#ff8800"),
+                "{text}"
+            );
+            assert!(text.contains("#0000cc") && text.contains("#0088ff"));
+            assert!(text.contains("#00aa00"));
+        }
+    }
+}

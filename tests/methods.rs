@@ -113,3 +113,22 @@ fn a_caller_can_choose_the_method_per_part() {
         .iter()
         .all(|c| matches!(c.used, svgmorph::paths::Used::Perimeter(_))));
 }
+
+#[test]
+fn a_shape_morphs_from_and_to_nothing() {
+    let square = svgmorph::geometry::rectangle(0.0, 0.0, 10.0, 10.0);
+    for (a, b) in [(square.clone(), Vec::new()), (Vec::new(), square.clone())] {
+        let m = Morph::new(&a, &b, &Options::default()).unwrap();
+        let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
+        assert!(s.constant_structure);
+        let (full, empty) = if a.is_empty() { (1.0, 0.0) } else { (0.0, 1.0) };
+        let area = |t: f64| svgmorph::geometry::polygon::signed_area(&m.rings_at(t)[0]).abs();
+        assert!(
+            (area(full) - 100.0).abs() < 1e-6 && area(empty) < 1e-9,
+            "{} {}",
+            area(full),
+            area(empty)
+        );
+        assert!(area(0.5) > 0.0 && area(0.5) < 100.0);
+    }
+}

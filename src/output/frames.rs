@@ -1,6 +1,7 @@
 //! PNG frames rendered with resvg, one per keyframe, on all cores.
 
-use super::{smil::static_svg, write_atomic};
+use super::smil::{static_svg_layers, Layer};
+use super::write_atomic;
 use crate::error::{Error, Result};
 use crate::input::Paint;
 use crate::timeline::{key_times, Easing};
@@ -18,7 +19,17 @@ pub fn render(
     t: f64,
     size: (u32, u32),
 ) -> Result<resvg::tiny_skia::Pixmap> {
-    let svg = static_svg(morph, view_box, fills, t, 6);
+    render_layers(&[(morph, fills)], view_box, t, size)
+}
+
+/// Renders several morphs (drawn in order) at morph time `t`, like [`render`].
+pub fn render_layers(
+    layers: &[Layer],
+    view_box: Rect,
+    t: f64,
+    size: (u32, u32),
+) -> Result<resvg::tiny_skia::Pixmap> {
+    let svg = static_svg_layers(layers, view_box, t, 6);
     let tree = usvg::Tree::from_str(&svg, &usvg::Options::default())
         .map_err(|e| Error::Unsupported(format!("internal error rendering a frame: {e}")))?;
     let mut pixmap = resvg::tiny_skia::Pixmap::new(size.0.max(1), size.1.max(1))
@@ -37,9 +48,8 @@ pub fn render(
 /// Writes `count` frames `frame-0000.png`, … into `dir` (created if missing), evenly spaced in
 /// wall time with the given easing; returns the files written.
 pub fn write_frames(
-    morph: &Morph,
+    layers: &[Layer],
     view_box: Rect,
-    fills: (Paint, Paint),
     dir: &Path,
     count: usize,
     easing: Easing,
@@ -53,7 +63,7 @@ pub fn write_frames(
         .into_par_iter()
         .enumerate()
         .map(|(i, x)| {
-            let pixmap = render(morph, view_box, fills, easing.apply(x), size)?;
+            let pixmap = render_layers(layers, view_box, easing.apply(x), size)?;
             let path = dir.join(format!("frame-{i:04}.png"));
             let png = pixmap.encode_png().map_err(|e| {
                 Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display()))

@@ -72,6 +72,9 @@ fn animate(attr: &str, values: Vec<String>, times: &str, anim: &Animation) -> An
         .set("values", values.join(";"))
 }
 
+/// One morph and its paints at t = 0 and t = 1: a `<path>` of the output.
+pub type Layer<'a> = (&'a Morph, (Paint, Paint));
+
 /// Writes the animated SVG document of a morph.
 pub fn animated_svg(
     morph: &Morph,
@@ -79,6 +82,11 @@ pub fn animated_svg(
     fills: (Paint, Paint),
     anim: &Animation,
 ) -> String {
+    animated_svg_layers(&[(morph, fills)], view_box, anim)
+}
+
+/// Writes the animated SVG document of several morphs, one `<path>` each, in order.
+pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -> String {
     let times = key_times(anim.keyframes);
     let ts: Vec<f64> = times.iter().map(|&x| anim.easing.apply(x)).collect();
     let key_times = times
@@ -86,34 +94,38 @@ pub fn animated_svg(
         .map(|&x| number(x, 4))
         .collect::<Vec<_>>()
         .join(";");
-    let ds: Vec<String> = ts
-        .iter()
-        .map(|&t| path_data(&morph.rings_at(t), anim.decimals))
-        .collect();
-    let first = ds[0].clone();
-    let mut path = Path::new()
-        .set("d", first)
-        .set("fill", colour(fills.0))
-        .set("fill-rule", "nonzero")
-        .add(animate("d", ds, &key_times, anim));
-    if fills.0.opacity != 1.0 || fills.1.opacity != 1.0 {
-        path = path.set("fill-opacity", number(fills.0.opacity, 3));
-    }
-    if fills.0.rgb != fills.1.rgb {
-        let cs = ts
+    let mut doc = document(view_box);
+    for &(morph, fills) in layers {
+        let ds: Vec<String> = ts
             .iter()
-            .map(|&t| colour(fill_at(fills.0, fills.1, t)))
+            .map(|&t| path_data(&morph.rings_at(t), anim.decimals))
             .collect();
-        path = path.add(animate("fill", cs, &key_times, anim));
+        let first = ds[0].clone();
+        let mut path = Path::new()
+            .set("d", first)
+            .set("fill", colour(fills.0))
+            .set("fill-rule", "nonzero")
+            .add(animate("d", ds, &key_times, anim));
+        if fills.0.opacity != 1.0 || fills.1.opacity != 1.0 {
+            path = path.set("fill-opacity", number(fills.0.opacity, 3));
+        }
+        if fills.0.rgb != fills.1.rgb {
+            let cs = ts
+                .iter()
+                .map(|&t| colour(fill_at(fills.0, fills.1, t)))
+                .collect();
+            path = path.add(animate("fill", cs, &key_times, anim));
+        }
+        if fills.0.opacity != fills.1.opacity {
+            let os = ts
+                .iter()
+                .map(|&t| number(fill_at(fills.0, fills.1, t).opacity, 3))
+                .collect();
+            path = path.add(animate("fill-opacity", os, &key_times, anim));
+        }
+        doc = doc.add(path);
     }
-    if fills.0.opacity != fills.1.opacity {
-        let os = ts
-            .iter()
-            .map(|&t| number(fill_at(fills.0, fills.1, t).opacity, 3))
-            .collect();
-        path = path.add(animate("fill-opacity", os, &key_times, anim));
-    }
-    document(view_box).add(path).to_string()
+    doc.to_string()
 }
 
 /// A static SVG of the morph at morph time `t` (what a frame shows).
@@ -124,13 +136,22 @@ pub fn static_svg(
     t: f64,
     decimals: usize,
 ) -> String {
-    let p = fill_at(fills.0, fills.1, t);
-    let path = Path::new()
-        .set("d", path_data(&morph.rings_at(t), decimals))
-        .set("fill", colour(p))
-        .set("fill-opacity", number(p.opacity, 3))
-        .set("fill-rule", "nonzero");
-    document(view_box).add(path).to_string()
+    static_svg_layers(&[(morph, fills)], view_box, t, decimals)
+}
+
+/// A static SVG of several morphs at morph time `t`.
+pub fn static_svg_layers(layers: &[Layer], view_box: Rect, t: f64, decimals: usize) -> String {
+    let mut doc = document(view_box);
+    for &(morph, fills) in layers {
+        let p = fill_at(fills.0, fills.1, t);
+        let path = Path::new()
+            .set("d", path_data(&morph.rings_at(t), decimals))
+            .set("fill", colour(p))
+            .set("fill-opacity", number(p.opacity, 3))
+            .set("fill-rule", "nonzero");
+        doc = doc.add(path);
+    }
+    doc.to_string()
 }
 
 fn document(vb: Rect) -> Document {
