@@ -2,6 +2,7 @@
 //! long spiral, at several vertex counts.
 //!
 //! `cargo bench --bench pipeline`
+#![allow(missing_docs)] // criterion's macros generate undocumented functions
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
