@@ -174,30 +174,47 @@ pub fn cut_loops(chain: &mut [Point], max_span: usize) {
         return;
     }
     for _ in 0..32 {
-        let ring: Ring = chain.to_vec();
-        let tol = bbox(&ring).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
-        // Crossings within the chain (the closing edge n-1 → 0 is not part of it).
-        let mut best: Option<(usize, usize)> = None;
-        for i in 0..n - 1 {
-            for j in i + 2..n - 1 {
-                if j - i > max_span {
-                    break;
-                }
-                if best.is_some_and(|(a, b)| b - a <= j - i) {
-                    break;
-                }
-                if segments_cross_eps(chain[i], chain[i + 1], chain[j], chain[j + 1], tol) {
-                    best = Some((i, j));
-                    break;
-                }
-            }
-        }
+        let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+        // The crossing with the shortest loop, among edges at most `max_span` apart.
+        let best = chain_crossings(chain, tol)
+            .into_iter()
+            .filter(|&(i, j)| j - i >= 2 && j - i <= max_span)
+            .min_by_key(|&(i, j)| (j - i, i));
         let Some((i, j)) = best else { return };
         let x = intersection(chain[i], chain[i + 1], chain[j], chain[j + 1]);
         for p in chain[i + 1..=j].iter_mut() {
             *p = x;
         }
     }
+}
+
+/// Pairs (i, j), i < j, of edges of an open chain (edge k from vertex k to k + 1) that cross,
+/// found by a sweep over x.
+fn chain_crossings(chain: &[Point], tol: f64) -> Vec<(usize, usize)> {
+    let mut edges: Vec<usize> = (0..chain.len().saturating_sub(1)).collect();
+    let lo = |k: usize| chain[k].x.min(chain[k + 1].x);
+    edges.sort_by(|&a, &b| lo(a).total_cmp(&lo(b)));
+    let mut found = Vec::new();
+    for (n, &a) in edges.iter().enumerate() {
+        let (a1, a2) = (chain[a], chain[a + 1]);
+        let hi = a1.x.max(a2.x);
+        for &b in &edges[n + 1..] {
+            if lo(b) > hi {
+                break;
+            }
+            let (b1, b2) = (chain[b], chain[b + 1]);
+            if a.abs_diff(b) < 2
+                || a1.y.max(a2.y) < b1.y.min(b2.y)
+                || b1.y.max(b2.y) < a1.y.min(a2.y)
+            {
+                continue;
+            }
+            if segments_cross_eps(a1, a2, b1, b2, tol) {
+                found.push((a.min(b), a.max(b)));
+            }
+        }
+    }
+    found
 }
 
 /// Turning angle at `b` between the edges a→b and b→c, in radians within [0, π].
