@@ -149,21 +149,13 @@ fn shapes_apart_morph_after_moving_one_onto_the_other() {
 
 #[test]
 fn contained_shapes_are_reported_when_strict() {
-    let dir = scratch("strict");
-    let out = dir.join("anim.svg");
-    std::fs::write(&out, "precious").unwrap();
-    let (a, b) = (
-        corpus("synthetic/square.svg"),
-        corpus("synthetic/disc-big.svg"),
+    fails_cleanly_with(
+        &["--strict"],
+        &corpus("synthetic/square.svg"),
+        &corpus("synthetic/disc-big.svg"),
+        1,
+        &["disc-big.svg", "inside"],
     );
-    let o = svgmorph(&[&a, &b, "--strict", "-o", out.to_str().unwrap()]);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(
-        err.contains("disc-big.svg") && err.contains("inside"),
-        "{err}"
-    );
-    assert_eq!(std::fs::read_to_string(&out).unwrap(), "precious");
 }
 
 #[test]
