@@ -32,25 +32,24 @@ pub struct Choice {
 /// (see [`crate::distance::split_by_geodesic`]).
 pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (PartPaths, Choice) {
     let mm = perimeter::Matching::new(part, split);
-    let depth = perimeter::levels(&mm)
-        .iter()
-        .fold(0.0f64, |m, l| m.max(l.abs()));
+    let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
     let candidates: Vec<Box<dyn Fn() -> PartPaths + '_>> = match method {
         Method::Perimeter => match shape {
             PathShape::Auto => vec![
-                Box::new(|| perimeter(part, split, PathShape::Taut)),
-                Box::new(|| perimeter(part, split, PathShape::Boundary)),
+                Box::new(|| perimeter::taut_paths(part, &mm)),
+                Box::new(|| perimeter::boundary_paths(part, &mm)),
             ],
-            s => vec![Box::new(move || perimeter(part, split, s))],
+            PathShape::Taut => vec![Box::new(|| perimeter::taut_paths(part, &mm))],
+            PathShape::Boundary => vec![Box::new(|| perimeter::boundary_paths(part, &mm))],
         },
-        Method::Midpoint => vec![Box::new(|| midpoint(part, split))],
+        Method::Midpoint => vec![Box::new(|| midpoint::midpoint_on(part, &mm))],
         Method::Projection => vec![Box::new(|| projection(part, projection::side_test(part)))],
         Method::Auto => vec![
-            Box::new(|| perimeter(part, split, PathShape::Taut)),
-            Box::new(|| perimeter(part, split, PathShape::Boundary)),
+            Box::new(|| perimeter::taut_paths(part, &mm)),
+            Box::new(|| perimeter::boundary_paths(part, &mm)),
             Box::new(|| projection(part, projection::side_test(part))),
-            Box::new(|| midpoint(part, split)),
+            Box::new(|| midpoint::midpoint_on(part, &mm)),
         ],
     };
     let mut best: Option<(f64, PartPaths)> = None;

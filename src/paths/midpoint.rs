@@ -21,11 +21,10 @@
 //! pairs at levels 3, 2, 1 meet on the spine x = 2 in turn: the square closes like a zip from the
 //! top down, with a pointed top, and each pair then drops to its targets on the base.
 
-use super::perimeter::{levels, Matching};
+use super::perimeter::Matching;
 use super::{PartPaths, Used, VertexPath};
 use crate::chains::Part;
 use crate::distance::Split;
-use crate::geometry::geodesic::Triangulation;
 use crate::geometry::Point;
 
 /// A side's C_out from its intersection vertex outwards, with non-decreasing levels.
@@ -63,11 +62,15 @@ impl SideChain {
 
 /// Midpoint paths for one resampled part.
 pub fn midpoint(part: &Part, split: Split) -> PartPaths {
-    let mm = Matching::new(part, split);
-    let lvl = levels(&mm);
+    midpoint_on(part, &Matching::new(part, split))
+}
+
+/// Midpoint paths on a matching already built.
+pub(crate) fn midpoint_on(part: &Part, mm: &Matching) -> PartPaths {
+    let lvl = &mm.levels;
     let k = mm.k0 + mm.k1;
-    let side0 = SideChain::new(0..=mm.k0, &mm.ring, &lvl);
-    let side1 = SideChain::new((mm.k0 + 1..=k + 1).rev(), &mm.ring, &lvl);
+    let side0 = SideChain::new(0..=mm.k0, &mm.ring, lvl);
+    let side1 = SideChain::new((mm.k0 + 1..=k + 1).rev(), &mm.ring, lvl);
     let top = lvl.iter().copied().fold(0.0f64, f64::max);
     let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
     let span = (top - bottom).max(1e-12);
@@ -89,7 +92,7 @@ pub fn midpoint(part: &Part, split: Split) -> PartPaths {
             )
         })
         .collect();
-    mm.part_paths(part, paths, Used::Midpoint, Triangulation::new(&mm.ring))
+    mm.part_paths(part, paths, Used::Midpoint)
 }
 
 #[cfg(test)]

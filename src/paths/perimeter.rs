@@ -27,6 +27,7 @@ use crate::chains::Part;
 use crate::distance::Split;
 use crate::geometry::geodesic::Triangulation;
 use crate::geometry::Point;
+use std::sync::Arc;
 
 /// The matched vertices of one side, counted from its intersection vertex outwards.
 struct Side {
@@ -69,6 +70,10 @@ pub struct Matching {
     pub k1: usize,
     /// Target ring index of each moving vertex, in ring order.
     pub targets: Vec<usize>,
+    /// The ring triangulated (`None` if it cannot be), shared by every path built on it.
+    pub(crate) tri: Option<Arc<Triangulation>>,
+    /// The level of every ring vertex (see [`levels`]).
+    pub(crate) levels: Vec<f64>,
 }
 
 impl Matching {
@@ -78,7 +83,6 @@ impl Matching {
         part: &Part,
         paths: Vec<VertexPath>,
         used: super::Used,
-        inside: Option<Triangulation>,
     ) -> PartPaths {
         PartPaths {
             kind: part.kind,
@@ -87,7 +91,7 @@ impl Matching {
             paths,
             used,
             k0: self.k0,
-            inside: inside.map(std::sync::Arc::new),
+            inside: self.tri.clone(),
         }
     }
 
@@ -131,12 +135,17 @@ impl Matching {
                 .rev()
                 .map(|t| t.map_or(k + 1, |i| k + 2 + i)),
         );
-        Matching {
+        let tri = Triangulation::new(&ring).map(Arc::new);
+        let mut mm = Matching {
             ring,
             k0,
             k1,
             targets,
-        }
+            tri,
+            levels: Vec::new(),
+        };
+        mm.levels = levels(&mm);
+        mm
     }
 
     /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
@@ -159,13 +168,15 @@ pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
     match shape {
         PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
         PathShape::Taut => taut_paths(part, &Matching::new(part, split)),
+        // (`auto` scores both on one matching.)
         PathShape::Auto => {
             super::auto::build(part, split, super::Method::Perimeter, PathShape::Auto).0
         }
     }
 }
 
-fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
+/// Perimeter paths along the boundary, on a matching already built.
+pub(crate) fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
     let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1)
         .map(|i| {
             walk_indices(mm, i)
@@ -175,12 +186,7 @@ fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
         })
         .collect();
     let paths = level_timing(mm, walks);
-    mm.part_paths(
-        part,
-        paths,
-        super::Used::Perimeter(PathShape::Boundary),
-        Triangulation::new(&mm.ring),
-    )
+    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Boundary))
 }
 
 /// Ring indices of the boundary walk from moving vertex `i` to its target.
@@ -200,7 +206,7 @@ fn walk_indices(mm: &Matching, i: usize) -> Vec<usize> {
     out
 }
 
-/// The level of every ring vertex: on C_out its distance inside the part to C_in, on C_in minus
+/// The level of every ring vertex (computed once, when the matching is built): on C_out its distance inside the part to C_in, on C_in minus
 /// its distance to C_out (geodesic, along a triangulation). Where the paper counts edges to the
 /// nearer intersection vertex, this measures how deep inside the part a vertex lies, so that
 /// both walls of a curled arm or of a channel keep level with each other, whatever their
@@ -212,7 +218,7 @@ pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
     let c_out: Vec<usize> = (0..=k + 1).collect();
     let mut c_in: Vec<usize> = (k + 2..len).collect();
     c_in.extend([0, k + 1]);
-    if let Some(tri) = Triangulation::new(&mm.ring) {
+    if let Some(tri) = &mm.tri {
         let (d_in, d_out) = (tri.distances_from(&c_in), tri.distances_from(&c_out));
         return (0..len)
             .map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] })
@@ -239,7 +245,7 @@ pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
 /// (made non-increasing) first reaches f, never before its start nor past its target.
 fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
     let k = mm.k0 + mm.k1;
-    let lvl = levels(mm);
+    let lvl = &mm.levels;
     let top = lvl.iter().copied().fold(0.0f64, f64::max);
     let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
     let span = (top - bottom).max(1e-12);
@@ -264,9 +270,10 @@ fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
         .collect()
 }
 
-fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
+/// Taut Perimeter paths, on a matching already built.
+pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
     let k = mm.k0 + mm.k1;
-    let tri = Triangulation::new(&mm.ring);
+    let tri = &mm.tri;
     let walks: Vec<Vec<Point>> = (1..=k)
         .map(|i| {
             tri.as_ref()
@@ -299,7 +306,7 @@ fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
             VertexPath::new(w, &[(0.0, 0.0), (u0, 0.0), (u1, 1.0), (1.0, 1.0)])
         })
         .collect();
-    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Taut), tri)
+    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Taut))
 }
 
 #[cfg(test)]
