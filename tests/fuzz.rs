@@ -219,3 +219,32 @@ fn regression_small_thin_source_keeps_its_slivers() {
     );
     assert_eq!(check(&a, &b), Ok(()));
 }
+
+/// The properties above accept a clean error; this makes sure errors are not all they see:
+/// overlapping random stars (a fixed pseudo-random sequence) nearly all morph.
+#[test]
+fn overlapping_random_stars_mostly_morph() {
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut morphed = 0;
+    for _ in 0..40 {
+        let mut star_of = |n: usize, dx: f64| {
+            let angles: Vec<f64> = (0..n).map(|_| next() * std::f64::consts::TAU).collect();
+            let radii: Vec<f64> = (0..n).map(|_| 20.0 + 40.0 * next()).collect();
+            star(100.0 + dx, 100.0, &angles, &radii)
+        };
+        let a = star_of(12, 0.0);
+        let b = star_of(12, 10.0);
+        assert_eq!(check(&a, &b), Ok(()));
+        morphed += usize::from(Morph::new(&a, &b, &Options::default()).is_ok());
+    }
+    assert!(
+        morphed >= 32,
+        "only {morphed} of 40 overlapping pairs morphed"
+    );
+}

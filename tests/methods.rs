@@ -27,10 +27,14 @@ fn every_method_keeps_end_frames_exact_and_structure_constant() {
         Method::Projection,
         Method::Auto,
     ] {
+        let mut morphed = 0;
         for pair in common::pairs() {
             let Ok(m) = morph_with(&pair, method) else {
+                // The paper's own case must morph with every method.
+                assert!(!pair.needs.is_empty(), "{method:?} refused {}", pair.name());
                 continue;
             };
+            morphed += 1;
             let s = summarize(&m, &frames_at(&m, &[0.0, 0.3, 0.7, 1.0]));
             assert!(s.constant_structure, "{method:?} {}", pair.name());
             assert!(
@@ -46,6 +50,7 @@ fn every_method_keeps_end_frames_exact_and_structure_constant() {
                 s.end_error
             );
         }
+        assert!(morphed >= 20, "{method:?}: only {morphed} pairs morphed");
     }
 }
 
