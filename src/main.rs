@@ -51,7 +51,8 @@ struct Args {
     /// How Perimeter paths run: boundary (the paper), taut (pulled tight inside the part) or auto.
     #[arg(long, value_name = "SHAPE", default_value = "auto", value_parser = parse_shape)]
     paths: PathShape,
-    /// Decimals of written coordinates (default: enough for 1/4000 of the drawing's size).
+    /// Decimals of written coordinates (default: every vertex within 0.05 px of its place at the
+    /// written size, one pixel per user unit).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
     precision: Option<u8>,
     /// Make shapes whose outlines do not cross an error (one inside the other, or apart),
@@ -172,7 +173,8 @@ fn run(args: &Args) -> Result<(), Error> {
     }
     let layers: Vec<smil::Layer> = morphs.iter().map(|(m, f)| (m, *f)).collect();
     let decimals = args.precision.map_or_else(
-        || output::default_decimals(view_box.width().max(view_box.height())),
+        // The animation is written at one pixel per user unit (width and height = view box).
+        || output::default_decimals(1.0),
         usize::from,
     );
     if let Some(out) = &args.output {

@@ -201,6 +201,29 @@ fn commands(d: &str) -> String {
     d.chars().filter(|c| c.is_ascii_alphabetic()).collect()
 }
 
+/// The numbers of path data, split at command letters, spaces, commas and minus signs.
+fn numbers(d: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    for c in d.chars() {
+        if c.is_ascii_alphabetic() || c == ' ' || c == ',' || c == '-' {
+            if !cur.is_empty() && cur != "-" {
+                out.push(std::mem::take(&mut cur));
+            }
+            cur.clear();
+            if c == '-' {
+                cur.push(c);
+            }
+        } else {
+            cur.push(c);
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
 #[test]
 fn smil_keyframes_share_one_command_structure() {
     let o = svgmorph(&[
@@ -241,9 +264,16 @@ fn smil_keyframes_share_one_command_structure() {
     assert_eq!((times[0], times[11]), (0.0, 1.0));
     assert!(times.windows(2).all(|w| w[1] >= w[0]));
     let first = commands(values[0]);
-    assert!(first.starts_with('M') && first.ends_with('Z'));
+    assert!(first.starts_with('M') && first.ends_with('z'), "{first}");
+    let count = numbers(values[0]).len();
+    assert!(count > 100, "{count}");
     for v in &values {
         assert_eq!(commands(v), first, "every keyframe has the same commands");
+        assert_eq!(
+            numbers(v).len(),
+            count,
+            "and the same number of coordinates"
+        );
     }
     assert_eq!(
         path.attribute("d"),
@@ -251,10 +281,7 @@ fn smil_keyframes_share_one_command_structure() {
         "the static d is the first keyframe"
     );
     // Bounded precision: no number has more decimals than the default for a 200-unit drawing.
-    for num in values[5]
-        .split(|c: char| c == ' ' || c.is_ascii_alphabetic())
-        .filter(|s| !s.is_empty())
-    {
+    for num in numbers(values[5]) {
         let decimals = num.split_once('.').map_or(0, |(_, f)| f.len());
         assert!(decimals <= 2, "{num}");
     }

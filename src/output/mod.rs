@@ -5,7 +5,6 @@ pub mod smil;
 
 use crate::error::{Error, Result};
 use crate::geometry::Ring;
-use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
 
@@ -27,33 +26,109 @@ pub fn number(v: f64, decimals: usize) -> String {
     s
 }
 
-/// Path data for rings: absolute `M`, `L` … `Z` per ring, so every keyframe has the same
-/// commands when the rings have the same lengths.
+/// Path data for rings: per ring an absolute `M` then relative `l` offsets and `z`, so every
+/// keyframe has the same commands when the rings have the same lengths.
+///
+/// Offsets are taken between the *rounded* absolute positions, so rounding never accumulates
+/// along a ring: every vertex is within half a unit of the last decimal of where it is, in
+/// every keyframe and in every in-between a player interpolates (interpolating the offsets
+/// linearly interpolates their sums). Numbers are written short (`.5`, `-.25`, no separator
+/// before a minus sign).
 pub fn path_data(rings: &[Ring], decimals: usize) -> String {
-    let mut d = String::with_capacity(rings.iter().map(|r| r.len() * 16).sum());
-    for ring in rings {
-        for (i, p) in ring.iter().enumerate() {
-            let cmd = if i == 0 { 'M' } else { 'L' };
-            if !d.is_empty() {
-                d.push(' ');
-            }
-            let _ = write!(
-                d,
-                "{cmd}{} {}",
-                number(p.x, decimals),
-                number(p.y, decimals)
-            );
+    let mut d = String::with_capacity(rings.iter().map(|r| r.len() * 10 + 8).sum());
+    let decimals = decimals.min(MAX_DECIMALS);
+    let scale = 10f64.powi(decimals as i32);
+    let q = |v: f64| -> i64 {
+        let r = (v * scale).round();
+        if r.is_finite() {
+            r.clamp(-1e15, 1e15) as i64
+        } else {
+            0
         }
-        d.push_str(" Z");
+    };
+    for ring in rings {
+        let mut prev = (0i64, 0i64);
+        for (i, p) in ring.iter().enumerate() {
+            let cur = (q(p.x), q(p.y));
+            if i == 0 {
+                d.push('M');
+                push_scaled(&mut d, cur.0, decimals);
+                push_separated(&mut d, cur.1, decimals);
+                if ring.len() > 1 {
+                    d.push('l');
+                }
+            } else {
+                if i == 1 {
+                    push_scaled(&mut d, cur.0 - prev.0, decimals);
+                } else {
+                    push_separated(&mut d, cur.0 - prev.0, decimals);
+                }
+                push_separated(&mut d, cur.1 - prev.1, decimals);
+            }
+            prev = cur;
+        }
+        d.push('z');
     }
     d
 }
 
-/// Decimals that keep coordinates within 1/2000 of the drawing's size (0.05 px at 100 px per
-/// unit of the larger side, 0.25 px at 512 px).
-pub fn default_decimals(size: f64) -> usize {
-    let step = size.abs().max(1e-9) / 2000.0;
-    (-step.log10()).ceil().clamp(0.0, 8.0) as usize
+/// The most decimals written (coordinates are stored as integers of that many decimals).
+pub const MAX_DECIMALS: usize = 8;
+
+/// Appends `v / 10^decimals` after a separator if the number needs one (it does not start with
+/// a minus sign, and the text so far does not end in a command letter).
+fn push_separated(d: &mut String, v: i64, decimals: usize) {
+    let last = d.as_bytes().last().copied().unwrap_or(b' ');
+    if v >= 0 && !last.is_ascii_alphabetic() {
+        d.push(' ');
+    }
+    push_scaled(d, v, decimals);
+}
+
+/// Appends `v / 10^decimals` in the shortest form: no trailing zeros, no leading `0` before the
+/// point, no `-0`.
+fn push_scaled(d: &mut String, v: i64, decimals: usize) {
+    let mut digits = [0u8; 24];
+    let mut n = v.unsigned_abs();
+    let mut len = 0;
+    while n > 0 || len <= decimals {
+        digits[len] = b'0' + (n % 10) as u8;
+        n /= 10;
+        len += 1;
+    }
+    // digits[..len] is little-endian and has at least decimals + 1 digits.
+    let mut lo = 0;
+    while lo < decimals && digits[lo] == b'0' {
+        lo += 1;
+    }
+    if v < 0 && digits[lo..len].iter().any(|&c| c != b'0') {
+        d.push('-');
+    }
+    let int = &digits[decimals..len];
+    if !(int.len() == 1 && int[0] == b'0' && lo < decimals) {
+        d.extend(int.iter().rev().map(|&c| c as char));
+    }
+    if lo < decimals {
+        d.push('.');
+        d.extend(digits[lo..decimals].iter().rev().map(|&c| c as char));
+    }
+}
+
+/// Decimals that keep every written vertex within 0.05 px of its place when the drawing is
+/// shown at `px_per_unit` pixels per user unit: rounding moves a point by at most half a unit
+/// of the last decimal on each axis, √2/2 · 10^−d in all.
+pub fn default_decimals(px_per_unit: f64) -> usize {
+    let s = if px_per_unit.is_finite() && px_per_unit > 0.0 {
+        px_per_unit
+    } else {
+        1.0
+    };
+    let mut d = 0;
+    while d < MAX_DECIMALS && std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(d as i32)) * s >= 0.05
+    {
+        d += 1;
+    }
+    d
 }
 
 /// Writes `data` to `path` through a temporary file in the same folder, then renames it, so
@@ -77,11 +152,20 @@ pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".svgmorph-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(io)?;
+    // A new file gets the permissions any program's would (0666 less the umask), a replaced
+    // file keeps its own, not a temporary file's owner-only ones.
+    let permissions = std::fs::metadata(path).map(|m| m.permissions()).ok();
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".svgmorph-").suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir).map_err(io)?;
+    if let Some(p) = permissions {
+        tmp.as_file().set_permissions(p).map_err(io)?;
+    }
     tmp.write_all(data).map_err(io)?;
     tmp.as_file().sync_all().map_err(io)?;
     tmp.persist(path).map_err(|e| io(e.error))?;
@@ -102,8 +186,76 @@ mod tests {
     }
 
     #[test]
-    fn decimals_follow_size() {
-        assert_eq!(default_decimals(512.0), 1);
-        assert_eq!(default_decimals(24.0), 2);
+    fn decimals_keep_the_error_under_a_twentieth_of_a_pixel() {
+        assert_eq!(default_decimals(1.0), 2);
+        assert_eq!(default_decimals(0.1), 1);
+        assert_eq!(default_decimals(20.0), 3);
+        for s in [0.01, 0.3, 1.0, 7.0, 21.3, 512.0] {
+            let d = default_decimals(s);
+            assert!(std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(d as i32)) * s < 0.05);
+        }
+    }
+
+    #[test]
+    fn path_data_is_short_and_does_not_accumulate_rounding() {
+        use crate::geometry::Point;
+        let ring: Ring = vec![
+            Point::new(10.0, 0.5),
+            Point::new(10.004, -0.25),
+            Point::new(0.0, 0.0),
+        ];
+        assert_eq!(path_data(&[ring], 2), "M10 .5l0-.75-10 .25z");
+        // A long ring of steps just under the rounding: the last vertex is still exact.
+        let ring: Ring = (0..1000)
+            .map(|i| Point::new(i as f64 * 0.0149, 0.0))
+            .collect();
+        let d = path_data(std::slice::from_ref(&ring), 2);
+        let tree = usvg::Tree::from_str(
+            &format!(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20"><path d="{d}"/></svg>"#),
+            &usvg::Options::default(),
+        )
+        .unwrap();
+        let usvg::Node::Path(p) = &tree.root().children()[0] else {
+            panic!("not a path")
+        };
+        let last = p.data().points()[999];
+        assert!(
+            (last.x as f64 - ring[999].x).abs() <= 0.005 + 1e-4,
+            "{last:?}"
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn written_files_are_readable_by_others_and_keep_their_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let new = dir.path().join("new.svg");
+        write_atomic(&new, b"x").unwrap();
+        let mode = std::fs::metadata(&new).unwrap().permissions().mode();
+        assert_ne!(mode & 0o044, 0, "{mode:o}");
+        let old = dir.path().join("old.svg");
+        std::fs::write(&old, b"y").unwrap();
+        std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write_atomic(&old, b"z").unwrap();
+        let mode = std::fs::metadata(&old).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o640);
+        assert_eq!(std::fs::read(&old).unwrap(), b"z");
+    }
+
+    #[test]
+    fn scaled_numbers_are_shortest() {
+        let f = |v: i64, d: usize| {
+            let mut s = String::new();
+            push_scaled(&mut s, v, d);
+            s
+        };
+        assert_eq!(f(0, 2), "0");
+        assert_eq!(f(5, 1), ".5");
+        assert_eq!(f(-5, 2), "-.05");
+        assert_eq!(f(1200, 2), "12");
+        assert_eq!(f(-1234, 2), "-12.34");
+        assert_eq!(f(7, 0), "7");
+        assert_eq!(f(-100, 2), "-1");
     }
 }
