@@ -49,7 +49,7 @@ pub fn merge(layout: &Layout, parts: &[PartPaths], islands: &[IslandPaths]) -> V
                         Border::Part(i) => {
                             tracks.push(Track::Fixed(parts[i].v0));
                             tracks.extend(
-                                (0..parts[i].paths.len())
+                                (0..parts[i].moving())
                                     .map(|index| Track::Moving { part: i, index }),
                             );
                         }

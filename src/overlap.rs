@@ -67,6 +67,23 @@ pub fn boolean(a: &Region, b: &Region, rule: OverlayRule) -> Region {
     region_from_xy(ov.overlay(rule, FillRule::NonZero))
 }
 
+/// Areas of several boolean combinations of the same two regions, from one overlay graph (the
+/// costly part, splitting segments at their crossings, is done once).
+pub fn boolean_areas<const N: usize>(a: &Region, b: &Region, rules: [OverlayRule; N]) -> [f64; N] {
+    let (a, b) = (region_to_xy(a), region_to_xy(b));
+    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+        &a,
+        &b,
+        OverlayOptions::default(),
+        Solver::default(),
+    );
+    let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
+        return [0.0; N];
+    };
+    let mut buffer = BooleanExtractionBuffer::default();
+    rules.map(|rule| region_area(&region_from_xy(graph.extract_shapes(rule, &mut buffer))))
+}
+
 /// Area of the boolean combination of two regions.
 pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
     region_area(&boolean(a, b, rule))
@@ -94,6 +111,22 @@ mod tests {
         assert!((c + q - 10.0).abs() < 1e-9);
         assert_eq!(o.absorbed.len(), 1);
         assert_eq!(o.grown.len(), 1);
+    }
+
+    #[test]
+    fn areas_from_one_graph_match_separate_booleans() {
+        let a = rect(0.0, 0.0, 4.0, 4.0);
+        let b = rect(2.0, 1.0, 7.0, 3.0);
+        let rules = [
+            OverlayRule::Difference,
+            OverlayRule::Intersect,
+            OverlayRule::Union,
+        ];
+        let both = boolean_areas(&a, &b, rules);
+        for (rule, area) in rules.into_iter().zip(both) {
+            assert!((boolean_area(&a, &b, rule) - area).abs() < 1e-9, "{rule:?}");
+        }
+        assert!((both[0] - 12.0).abs() < 1e-9 && (both[1] - 4.0).abs() < 1e-9);
     }
 
     #[test]

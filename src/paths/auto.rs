@@ -12,7 +12,7 @@ use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
 use crate::geometry::polygon::{crossings, signed_area};
 use crate::geometry::Point;
-use crate::overlap::boolean_area;
+use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
 
 /// Why a part got its paths.
@@ -103,9 +103,14 @@ pub fn score(paths: &PartPaths, part: &Part) -> f64 {
         ring.extend(&back);
         cross += crossings(std::slice::from_ref(&ring));
         let m = vec![vec![ring]];
-        worst_out = worst_out.max(boolean_area(&m, &region, OverlayRule::Difference) / area);
+        let [out, inside] = boolean_areas(
+            &m,
+            &region,
+            [OverlayRule::Difference, OverlayRule::Intersect],
+        );
+        worst_out = worst_out.max(out / area);
         // The part's share still there at progress u: it should only shrink.
-        let left = boolean_area(&m, &region, OverlayRule::Intersect) / area;
+        let left = inside / area;
         if let Some(prev) = last {
             worst_back = worst_back.max(left - prev);
         }

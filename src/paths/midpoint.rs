@@ -126,14 +126,18 @@ mod tests {
             .iter()
             .position(|&q| q == Point::new(0.0, 3.0))
             .unwrap();
-        let path = &p.paths[i - 1];
+        let path = &p.vertex_paths().unwrap()[i - 1];
         assert!(
             (path.points()[1] - Point::new(2.0, 3.0)).hypot() < 0.05,
             "{:?}",
             path.points()
         );
         // Every path has at most two elements.
-        assert!(p.paths.iter().all(|q| q.points().len() <= 3));
+        assert!(p
+            .vertex_paths()
+            .unwrap()
+            .iter()
+            .all(|q| q.points().len() <= 3));
         // The ends are exact.
         let mut end = p.section_at(1.0);
         end.dedup();

@@ -131,15 +131,25 @@ impl VertexPath {
 
 fn interpolate(knots: &[(f64, f64)], u: f64) -> f64 {
     // The first knot strictly after u; ties resolve to the furthest knot at u.
-    match knots.iter().position(|&(k, _)| k > u) {
-        None => knots.last().map_or(0.0, |k| k.1),
-        Some(0) => knots[0].1,
-        Some(i) => {
+    match knots.partition_point(|&(k, _)| k <= u) {
+        i if i == knots.len() => knots.last().map_or(0.0, |k| k.1),
+        0 => knots[0].1,
+        i => {
             let (u0, s0) = knots[i - 1];
             let (u1, s1) = knots[i];
             s0 + (s1 - s0) * (u - u0) / (u1 - u0)
         }
     }
+}
+
+/// How the moving vertices of a part travel.
+#[derive(Clone, Debug)]
+pub enum Motion {
+    /// A polyline and a timing per vertex.
+    Each(Vec<VertexPath>),
+    /// Along the part's own ring behind one front (Perimeter paths along the boundary): the
+    /// paths are stretches of one ring, so they are stored once and evaluated all together.
+    Front(std::sync::Arc<perimeter::Front>),
 }
 
 /// The moving vertices of one part, in ring order from v_I0 to v_I1 (both excluded).
@@ -151,8 +161,8 @@ pub struct PartPaths {
     pub v0: Point,
     /// v_I1, fixed.
     pub v1: Point,
-    /// One path per moving vertex.
-    pub paths: Vec<VertexPath>,
+    /// Where the moving vertices travel.
+    pub motion: Motion,
     /// The rule the paths were built with.
     pub used: Used,
     /// Moving vertices on the v_I0 side (the first `k0` of `paths`).
@@ -162,6 +172,22 @@ pub struct PartPaths {
 }
 
 impl PartPaths {
+    /// The number of moving vertices.
+    pub fn moving(&self) -> usize {
+        match &self.motion {
+            Motion::Each(paths) => paths.len(),
+            Motion::Front(front) => front.moving(),
+        }
+    }
+
+    /// The path of each moving vertex, where they are stored one by one.
+    pub fn vertex_paths(&self) -> Option<&[VertexPath]> {
+        match &self.motion {
+            Motion::Each(paths) => Some(paths),
+            Motion::Front(_) => None,
+        }
+    }
+
     /// Where the vertices still under way on each side wait bunched at their side's front, and
     /// the straight line between the two fronts would leave the part (round a curl, or across
     /// the core), the bunched vertices are spread along the shortest path between the fronts
@@ -212,9 +238,12 @@ impl PartPaths {
             PartKind::Absorbed => t,
             PartKind::Grown => 1.0 - t,
         };
-        let mut out = Vec::with_capacity(self.paths.len() + 2);
+        let mut out = Vec::with_capacity(self.moving() + 2);
         out.push(self.v0);
-        out.extend(self.paths.iter().map(|p| p.at(u)));
+        match &self.motion {
+            Motion::Each(paths) => out.extend(paths.iter().map(|p| p.at(u))),
+            Motion::Front(front) => front.positions_at(u, &mut out),
+        }
         out.push(self.v1);
         // The end frames are exact by construction; only in-betweens are mended.
         if u > 0.0 && u < 1.0 {

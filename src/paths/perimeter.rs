@@ -22,7 +22,7 @@
 //!   front parallel to C_in, like a growth front); along each side a vertex never waits for a
 //!   longer one further out, so the side peels off in order.
 
-use super::{PartPaths, PathShape, VertexPath};
+use super::{Motion, PartPaths, PathShape, VertexPath};
 use crate::chains::Part;
 use crate::distance::Split;
 use crate::geometry::geodesic::Triangulation;
@@ -84,11 +84,16 @@ impl Matching {
         paths: Vec<VertexPath>,
         used: super::Used,
     ) -> PartPaths {
+        self.part_motion(part, Motion::Each(paths), used)
+    }
+
+    /// The part's paths for this motion, built by `used`.
+    pub(crate) fn part_motion(&self, part: &Part, motion: Motion, used: super::Used) -> PartPaths {
         PartPaths {
             kind: part.kind,
             v0: self.ring[0],
             v1: self.ring[self.k0 + self.k1 + 1],
-            paths,
+            motion,
             used,
             k0: self.k0,
             inside: self.tri.clone(),
@@ -177,16 +182,148 @@ pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
 
 /// Perimeter paths along the boundary, on a matching already built.
 pub(crate) fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
-    let walks: Vec<Vec<Point>> = (1..=mm.k0 + mm.k1)
-        .map(|i| {
-            walk_indices(mm, i)
-                .into_iter()
-                .map(|j| mm.ring[j])
-                .collect()
-        })
-        .collect();
-    let paths = level_timing(mm, walks);
-    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Boundary))
+    mm.part_motion(
+        part,
+        Motion::Front(Arc::new(Front::new(mm))),
+        super::Used::Perimeter(PathShape::Boundary),
+    )
+}
+
+/// Boundary paths of a whole part, stored once: every vertex walks the part's ring from its
+/// start, through its intersection vertex, to its target, so each path is a stretch of the ring
+/// and all of them take memory linear in the part's size, not quadratic.
+///
+/// One front per part over the levels: f sweeps from the highest C_out level down to the
+/// deepest C_in level at constant speed, and each vertex sits on its walk where the walk's
+/// level first falls below f (between the two walk vertices where it does, in proportion to
+/// the walk's running minimum), never before its start nor past its target. All the vertices
+/// of a side are placed in one pass along the ring, against the walks.
+#[derive(Clone, Debug)]
+pub struct Front {
+    ring: Vec<Point>,
+    levels: Vec<f64>,
+    targets: Vec<usize>,
+    k0: usize,
+    k1: usize,
+    top: f64,
+    span: f64,
+}
+
+impl Front {
+    fn new(mm: &Matching) -> Front {
+        let lvl = &mm.levels;
+        let top = lvl.iter().copied().fold(0.0f64, f64::max);
+        let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
+        Front {
+            ring: mm.ring.clone(),
+            levels: mm.levels.clone(),
+            targets: mm.targets.clone(),
+            k0: mm.k0,
+            k1: mm.k1,
+            top,
+            span: (top - bottom).max(1e-12),
+        }
+    }
+
+    /// The number of moving vertices.
+    pub fn moving(&self) -> usize {
+        self.k0 + self.k1
+    }
+
+    /// Appends the positions of the moving vertices, in ring order, at progress `u`.
+    pub fn positions_at(&self, u: f64, out: &mut Vec<Point>) {
+        let f = self.top - u.clamp(0.0, 1.0) * self.span;
+        let base = out.len();
+        out.resize(base + self.moving(), Point::ZERO);
+        let (o0, o1) = out[base..].split_at_mut(self.k0);
+        self.place_side(f, 1, self.k0, true, o0);
+        self.place_side(f, self.k0 + 1, self.k1, false, o1);
+    }
+
+    /// Places the `count` vertices from ring index `first` on, which walk down the ring
+    /// indices (side 0: i, i − 1, …, 0, len − 1, …, target) or up (side 1: i, …, k + 1, k + 2,
+    /// …, target). The pass runs from the deepest target back to the vertex furthest out, so
+    /// it meets every walk backwards: when it reaches a vertex, the last position it saw below
+    /// the front is the first one that vertex's walk reaches.
+    fn place_side(&self, f: f64, first: usize, count: usize, down: bool, out: &mut [Point]) {
+        if count == 0 {
+            return;
+        }
+        let len = self.ring.len();
+        // The side's vertex furthest out along the walks, where the pass ends.
+        let outer = if down { first + count - 1 } else { first };
+        let deepest = (first..first + count)
+            .map(|i| self.steps(outer, self.targets[i - 1], down))
+            .max()
+            .unwrap_or(0);
+        // Ring index at pass position p (p = deepest is `outer`).
+        let at = |p: usize| {
+            let d = (deepest - p) % len;
+            if down {
+                (outer + len - d) % len
+            } else {
+                (outer + d) % len
+            }
+        };
+        // The vertices in pass order: side 0 from its first vertex up, side 1 from its last
+        // down; vertex j of that order is at pass position deepest − (count − 1 − j).
+        let vertex = |j: usize| {
+            if down {
+                first + j
+            } else {
+                first + count - 1 - j
+            }
+        };
+        let mut below: Option<usize> = None;
+        let mut since = f64::INFINITY;
+        let mut next = 0usize;
+        for p in 0..=deepest {
+            let ri = at(p);
+            let l = self.levels[ri];
+            if next < count && p == deepest - (count - 1 - next) {
+                let i = vertex(next);
+                debug_assert_eq!(i, ri);
+                let target = self.targets[i - 1];
+                // Pass position of the target: its walk is positions p_t..=p, backwards.
+                let p_t = p - self.steps(i, target, down);
+                out[i - first] = if l < f {
+                    self.ring[i]
+                } else {
+                    match below {
+                        Some(b) if b >= p_t => {
+                            // The walk passes b + 1 (level ≥ f, running minimum m) then b.
+                            let m = since.min(l);
+                            let (a, c) = (self.ring[at(b + 1)], self.ring[at(b)]);
+                            let w = ((m - f) / (m - self.levels[at(b)])).clamp(0.0, 1.0);
+                            if w == 0.0 {
+                                a
+                            } else {
+                                a + (c - a) * w
+                            }
+                        }
+                        _ => self.ring[target],
+                    }
+                };
+                next += 1;
+            }
+            if l < f {
+                below = Some(p);
+                since = f64::INFINITY;
+            } else {
+                since = since.min(l);
+            }
+        }
+    }
+
+    /// Steps along the ring from `from` to `to`, going down the indices or up.
+    fn steps(&self, from: usize, to: usize, down: bool) -> usize {
+        let len = self.ring.len();
+        if down {
+            (from + len - to) % len
+        } else {
+            (to + len - from) % len
+        }
+    }
 }
 
 /// Ring indices of the boundary walk from moving vertex `i` to its target.
@@ -237,36 +374,6 @@ pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
                 -v
             }
         })
-        .collect()
-}
-
-/// One front per part over the levels: f sweeps from the highest C_out level down to the
-/// deepest C_in level at constant speed, and each vertex sits on its walk where the walk's level
-/// (made non-increasing) first reaches f, never before its start nor past its target.
-fn level_timing(mm: &Matching, walks: Vec<Vec<Point>>) -> Vec<VertexPath> {
-    let k = mm.k0 + mm.k1;
-    let lvl = &mm.levels;
-    let top = lvl.iter().copied().fold(0.0f64, f64::max);
-    let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
-    let span = (top - bottom).max(1e-12);
-    walks
-        .into_iter()
-        .enumerate()
-        .map(|(idx, w)| {
-            let ids = walk_indices(mm, idx + 1);
-            debug_assert_eq!(ids.len(), w.len());
-            let cum = crate::geometry::resample::cumulative_lengths(&w);
-            let len = cum[cum.len() - 1].max(1e-300);
-            let mut env = f64::INFINITY;
-            let mut knots = vec![(0.0, 0.0)];
-            for (j, &ri) in ids.iter().enumerate() {
-                env = env.min(lvl[ri]);
-                knots.push(((top - env) / span, cum[j] / len));
-            }
-            knots.push((1.0, 1.0));
-            VertexPath::new(w, &knots)
-        })
-        .take(k)
         .collect()
 }
 
@@ -389,6 +496,55 @@ mod tests {
         check(&part);
     }
 
+    /// The boundary paths one by one, as polylines with knots: the plain form of [`Front`].
+    fn reference_positions(mm: &Matching, u: f64) -> Vec<Point> {
+        let lvl = &mm.levels;
+        let top = lvl.iter().copied().fold(0.0f64, f64::max);
+        let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
+        let span = (top - bottom).max(1e-12);
+        (1..=mm.k0 + mm.k1)
+            .map(|i| {
+                let ids = walk_indices(mm, i);
+                let w: Vec<Point> = ids.iter().map(|&j| mm.ring[j]).collect();
+                let cum = crate::geometry::resample::cumulative_lengths(&w);
+                let len = cum[cum.len() - 1].max(1e-300);
+                let mut env = f64::INFINITY;
+                let mut knots = vec![(0.0, 0.0)];
+                for (j, &ri) in ids.iter().enumerate() {
+                    env = env.min(lvl[ri]);
+                    knots.push(((top - env) / span, cum[j] / len));
+                }
+                knots.push((1.0, 1.0));
+                VertexPath::new(w, &knots).at(u)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_front_places_every_vertex_where_its_own_path_would() {
+        // A wavy, uneven part so that levels are not monotone along the walks, with more and
+        // fewer C_in than C_out vertices.
+        for (n_side, n_in) in [(6, 4), (3, 11), (9, 9)] {
+            let mut p = part(n_side, n_in);
+            let m = p.c_out.len();
+            for (j, q) in p.c_out[1..m - 1].iter_mut().enumerate() {
+                q.x += 0.7 * (j as f64 * 1.3).sin();
+            }
+            let mm = Matching::new(&p, crate::distance::split_by_count(&p));
+            let front = Front::new(&mm);
+            for s in 0..=40 {
+                let u = s as f64 / 40.0;
+                let mut got = Vec::new();
+                front.positions_at(u, &mut got);
+                let want = reference_positions(&mm, u);
+                assert_eq!(got.len(), want.len());
+                for (g, w) in got.iter().zip(&want) {
+                    assert!(g.distance(*w) < 1e-9, "u = {u}: {g:?} vs {w:?}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn taut_paths_cross_a_wide_part_straight() {
         let part = part(2, 4);
@@ -397,7 +553,7 @@ mod tests {
             crate::distance::split_by_count(&part),
             PathShape::Taut,
         );
-        for path in &p.paths {
+        for path in p.vertex_paths().unwrap() {
             assert_eq!(path.points().len(), 2, "{:?}", path.points());
         }
     }

@@ -104,7 +104,7 @@ pub fn projection(part: &Part, variant: Variant) -> PartPaths {
         kind: part.kind,
         v0,
         v1,
-        paths,
+        motion: super::Motion::Each(paths),
         used: super::Used::Projection(variant),
         k0,
         inside: None,
@@ -136,7 +136,7 @@ mod tests {
     fn every_vertex_of_both_chains_is_a_start_or_a_target() {
         let part = cap();
         let p = projection(&part, Variant::Direct);
-        assert_eq!(p.paths.len(), 3 + 2);
+        assert_eq!(p.vertex_paths().unwrap().len(), 3 + 2);
         let start = p.section_at(0.0);
         let end = p.section_at(1.0);
         for q in &part.c_out {
@@ -167,7 +167,7 @@ mod tests {
         }
         assert_eq!(side_test(&part), Variant::ThroughBase);
         let p = projection(&part, Variant::ThroughBase);
-        assert_eq!(p.paths[0].points().len(), 3);
-        assert_eq!(p.paths[0].points()[1].y, 0.0);
+        assert_eq!(p.vertex_paths().unwrap()[0].points().len(), 3);
+        assert_eq!(p.vertex_paths().unwrap()[0].points()[1].y, 0.0);
     }
 }
