@@ -13,6 +13,7 @@ use crate::overlap::{overlap, Overlap};
 use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 use kurbo::Vec2;
+use rayon::prelude::*;
 
 /// The largest share of a shape's area by which an end frame may differ from it (resampling
 /// error on small details); a morph beyond it is refused.
@@ -94,7 +95,7 @@ impl Morph {
         a: &Region,
         b: &Region,
         options: &Options,
-        choose: impl Fn(usize, &Part) -> Method,
+        choose: impl Fn(usize, &Part) -> Method + Sync,
     ) -> Result<Morph> {
         // Read each region by its rings' winding (nonzero), as a renderer does.
         let normal = |r: &Region| {
@@ -136,9 +137,10 @@ impl Morph {
             .iter_mut()
             .map(|p| resample_part(p, spacing))
             .collect();
+        // Parts are independent: both cores build them.
         let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
             .parts
-            .iter()
+            .par_iter()
             .zip(&splits)
             .enumerate()
             .map(|(i, (p, &split))| paths::build(p, split, choose(i, p), options.shape))

@@ -20,6 +20,10 @@ pub struct Triangulation {
     nbr: Vec<[usize; 3]>,
     /// Triangles around each vertex (empty for vertices earcut dropped as collinear).
     around: Vec<Vec<usize>>,
+    /// The dual tree rooted once: each triangle's parent ([`NONE`] at a root) and depth, so
+    /// that a sleeve costs its own length, not a search of the whole triangulation.
+    parent: Vec<usize>,
+    depth: Vec<u32>,
 }
 
 impl Triangulation {
@@ -67,16 +71,33 @@ impl Triangulation {
                 around[v].push(ti);
             }
         }
+        let (parent, depth) = dual_tree(&nbr);
         Some(Triangulation {
             pts: ring.to_vec(),
             tris,
             nbr,
             around,
+            parent,
+            depth,
         })
     }
 
     /// The shortest path inside the polygon from vertex `a` to vertex `b`, both included.
     pub fn shortest_path(&self, a: usize, b: usize) -> Option<Vec<Point>> {
+        let mut unlimited = usize::MAX;
+        self.shortest_path_within(a, b, &mut unlimited)
+    }
+
+    /// [`Self::shortest_path`], if its sleeve has at most `budget` triangles; the sleeve's
+    /// length is taken off the budget. `None` with the budget set to 0 once it would run out
+    /// (or the two vertices are not joined), `None` with the budget kept if a vertex has no
+    /// triangulated neighbour.
+    pub fn shortest_path_within(
+        &self,
+        a: usize,
+        b: usize,
+        budget: &mut usize,
+    ) -> Option<Vec<Point>> {
         if a == b {
             return Some(vec![self.pts[a]]);
         }
@@ -86,7 +107,7 @@ impl Triangulation {
         if a_in != a {
             path.extend(pre);
         }
-        let core = self.funnel(a_in, b_in)?;
+        let core = self.funnel(a_in, b_in, budget)?;
         path.extend(core.into_iter().skip(1));
         if b_in != b {
             path.extend(post.into_iter().rev().skip(1));
@@ -117,9 +138,55 @@ impl Triangulation {
     }
 
     /// Funnel algorithm between two triangulated vertices.
-    fn funnel(&self, a: usize, b: usize) -> Option<Vec<Point>> {
-        let sleeve = self.sleeve(&self.around[a], |t| self.tris[t].contains(&b))?;
+    fn funnel(&self, a: usize, b: usize, budget: &mut usize) -> Option<Vec<Point>> {
+        let Some(mut sleeve) = self.tree_sleeve(self.around[a][0], self.around[b][0], *budget)
+        else {
+            // Out of budget, or no chain at all: either way nothing more is spent.
+            *budget = 0;
+            return None;
+        };
+        // Start at the last triangle round `a` and end at the first round `b`.
+        let first = sleeve
+            .iter()
+            .rposition(|&t| self.tris[t].contains(&a))
+            .unwrap_or(0);
+        sleeve.drain(..first);
+        let last = sleeve
+            .iter()
+            .position(|&t| self.tris[t].contains(&b))
+            .unwrap_or(sleeve.len() - 1);
+        sleeve.truncate(last + 1);
+        *budget -= sleeve.len().min(*budget);
         self.pull(self.pts[a], self.pts[b], &sleeve)
+    }
+
+    /// The triangles from `s` to `t` along the dual tree, if there are at most `limit` + 1
+    /// of them (the triangles of a simple polygon form a tree: one chain joins any two).
+    fn tree_sleeve(&self, s: usize, t: usize, limit: usize) -> Option<Vec<usize>> {
+        let (mut a, mut b) = (s, t);
+        let (mut up, mut down) = (vec![a], vec![b]);
+        while a != b {
+            if up.len() + down.len() > limit.saturating_add(2) {
+                return None;
+            }
+            if self.depth[a] >= self.depth[b] {
+                a = self.parent[a];
+                if a == NONE {
+                    return None;
+                }
+                up.push(a);
+            } else {
+                b = self.parent[b];
+                if b == NONE {
+                    return None;
+                }
+                down.push(b);
+            }
+        }
+        // `a == b` is the meeting triangle, last of both lists.
+        down.pop();
+        up.extend(down.into_iter().rev());
+        Some(up)
     }
 
     /// String-pulls from `p` in the sleeve's first triangle to `q` in its last.
@@ -134,38 +201,6 @@ impl Triangulation {
         }
         portals.push((q, q));
         Some(string_pull(&portals))
-    }
-
-    /// Triangles from one of `starts` to the first that `goal` accepts, by breadth-first search
-    /// of the dual tree.
-    fn sleeve(&self, starts: &[usize], goal: impl Fn(usize) -> bool) -> Option<Vec<usize>> {
-        let mut prev = vec![NONE; self.tris.len()];
-        let mut seen = vec![false; self.tris.len()];
-        let mut queue = VecDeque::new();
-        for &t in starts {
-            seen[t] = true;
-            queue.push_back(t);
-        }
-        while let Some(t) = queue.pop_front() {
-            if goal(t) {
-                let mut out = vec![t];
-                let mut c = t;
-                while prev[c] != NONE {
-                    c = prev[c];
-                    out.push(c);
-                }
-                out.reverse();
-                return Some(out);
-            }
-            for &u in &self.nbr[t] {
-                if u != NONE && !seen[u] {
-                    seen[u] = true;
-                    prev[u] = t;
-                    queue.push_back(u);
-                }
-            }
-        }
-        None
     }
 
     /// The triangles, as their corner points (counter-clockwise).
@@ -190,7 +225,7 @@ impl Triangulation {
     /// The shortest path inside the polygon between two points in it.
     pub fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
         let (tp, tq) = (self.locate(p)?, self.locate(q)?);
-        let sleeve = self.sleeve(&[tp], |t| t == tq)?;
+        let sleeve = self.tree_sleeve(tp, tq, usize::MAX)?;
         let mut path = self.pull(p, q, &sleeve)?;
         path.dedup();
         Some(path)
@@ -271,6 +306,30 @@ impl Triangulation {
 /// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
 /// straight line from the virtual source that is da from a and db from b, on the far side of
 /// a–b from c, when that line crosses a–b; otherwise along an edge.
+/// Parents and depths of the dual graph's breadth-first trees, one per connected component.
+fn dual_tree(nbr: &[[usize; 3]]) -> (Vec<usize>, Vec<u32>) {
+    let mut parent = vec![NONE; nbr.len()];
+    let mut depth = vec![u32::MAX; nbr.len()];
+    let mut queue = VecDeque::new();
+    for root in 0..nbr.len() {
+        if depth[root] != u32::MAX {
+            continue;
+        }
+        depth[root] = 0;
+        queue.push_back(root);
+        while let Some(t) = queue.pop_front() {
+            for &u in &nbr[t] {
+                if u != NONE && depth[u] == u32::MAX {
+                    depth[u] = depth[t] + 1;
+                    parent[u] = t;
+                    queue.push_back(u);
+                }
+            }
+        }
+    }
+    (parent, depth)
+}
+
 fn across(a: Point, da: f64, b: Point, db: f64, c: Point) -> f64 {
     let along = (da + a.distance(c)).min(db + b.distance(c));
     let l = a.distance(b);

@@ -111,12 +111,22 @@ pub fn crossings(rings: &[Ring]) -> usize {
     crossing_pairs(rings).len()
 }
 
+/// [`crossings`], counted up to `cap` (a tangled outline is told apart sooner).
+pub fn crossings_up_to(rings: &[Ring], cap: usize) -> usize {
+    crossing_pairs_up_to(rings, cap).len()
+}
+
 /// The crossing pairs of edges, each as ((ring, edge), (ring, edge)); edge i runs from vertex i
 /// to vertex i + 1 of the ring with consecutive repeats removed.
 ///
 /// Points closer than a billionth of the drawing's size count as one (bunched vertices of a
 /// front differ by rounding only), and so does touching within that distance.
 pub fn crossing_pairs(rings: &[Ring]) -> Vec<((usize, usize), (usize, usize))> {
+    crossing_pairs_up_to(rings, usize::MAX)
+}
+
+/// [`crossing_pairs`], the first `cap` found.
+pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<((usize, usize), (usize, usize))> {
     let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
     let mut edges: Vec<(Point, Point, usize, usize, usize)> = Vec::new();
     for (ri, ring) in rings.iter().enumerate() {
@@ -147,6 +157,9 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<((usize, usize), (usize, usize))> {
             }
             if segments_cross_eps(a1, a2, b1, b2, tol) {
                 found.push(((ra, ia), (rb, ib)));
+                if found.len() >= cap {
+                    return found;
+                }
             }
         }
     }
@@ -167,7 +180,8 @@ pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
 
 /// Cuts small loops out of an open chain: where edge i crosses a later edge j and the loop
 /// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
-/// point. The end points never move and the vertex count stays.
+/// point. The end points never move and the vertex count stays. A chain with more than 64
+/// crossings is tangled, not folded, and is left as it is.
 pub fn cut_loops(chain: &mut [Point], max_span: usize) {
     let n = chain.len();
     if n < 4 {
@@ -176,7 +190,10 @@ pub fn cut_loops(chain: &mut [Point], max_span: usize) {
     for _ in 0..32 {
         let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
         // The crossing with the shortest loop, among edges at most `max_span` apart.
-        let best = chain_crossings(chain, tol)
+        let Some(found) = chain_crossings(chain, tol, 64) else {
+            return;
+        };
+        let best = found
             .into_iter()
             .filter(|&(i, j)| j - i >= 2 && j - i <= max_span)
             .min_by_key(|&(i, j)| (j - i, i));
@@ -189,8 +206,29 @@ pub fn cut_loops(chain: &mut [Point], max_span: usize) {
 }
 
 /// Pairs (i, j), i < j, of edges of an open chain (edge k from vertex k to k + 1) that cross,
-/// found by a sweep over x.
-fn chain_crossings(chain: &[Point], tol: f64) -> Vec<(usize, usize)> {
+/// found by a sweep over x; `None` if there are more than `cap`.
+fn chain_crossings(full: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, usize)>> {
+    // Runs of vertices within the tolerance are one vertex (bunched vertices of a front):
+    // thousands of them at one place would make the sweep quadratic. `first[c]` is where run
+    // c starts; edge c of the runs is edge first[c + 1] − 1 of the chain.
+    let mut first: Vec<usize> = Vec::with_capacity(full.len());
+    for (k, p) in full.iter().enumerate() {
+        if first.last().is_none_or(|&f| full[f].distance(*p) > tol) {
+            first.push(k);
+        }
+    }
+    let chain: Vec<Point> = first.iter().map(|&k| full[k]).collect();
+    let found = runs_crossings(&chain, tol, cap)?;
+    Some(
+        found
+            .into_iter()
+            .map(|(a, b)| (first[a + 1] - 1, first[b + 1] - 1))
+            .collect(),
+    )
+}
+
+/// The crossing edge pairs of a chain without repeated vertices.
+fn runs_crossings(chain: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, usize)>> {
     let mut edges: Vec<usize> = (0..chain.len().saturating_sub(1)).collect();
     let lo = |k: usize| chain[k].x.min(chain[k + 1].x);
     edges.sort_by(|&a, &b| lo(a).total_cmp(&lo(b)));
@@ -211,10 +249,13 @@ fn chain_crossings(chain: &[Point], tol: f64) -> Vec<(usize, usize)> {
             }
             if segments_cross_eps(a1, a2, b1, b2, tol) {
                 found.push((a.min(b), a.max(b)));
+                if found.len() > cap {
+                    return None;
+                }
             }
         }
     }
-    found
+    Some(found)
 }
 
 /// Turning angle at `b` between the edges a→b and b→c, in radians within [0, π].

@@ -5,6 +5,7 @@ use crate::input::Paint;
 use crate::timeline::{key_times, Easing};
 use crate::Morph;
 use kurbo::Rect;
+use rayon::prelude::*;
 use svg::node::element::{Animate, Path};
 use svg::Document;
 
@@ -97,7 +98,7 @@ pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -
     let mut doc = document(view_box);
     for &(morph, fills) in layers {
         let ds: Vec<String> = ts
-            .iter()
+            .par_iter()
             .map(|&t| path_data(&morph.rings_at(t), anim.decimals))
             .collect();
         let first = ds[0].clone();

@@ -10,7 +10,7 @@
 use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
-use crate::geometry::polygon::{crossings, signed_area};
+use crate::geometry::polygon::{crossings_up_to, signed_area};
 use crate::geometry::Point;
 use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -34,32 +34,38 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     let mm = perimeter::Matching::new(part, split);
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
-    let candidates: Vec<Box<dyn Fn() -> PartPaths + '_>> = match method {
+    let candidates: Vec<Box<dyn Fn() -> Option<PartPaths> + '_>> = match method {
         Method::Perimeter => match shape {
             PathShape::Auto => vec![
                 Box::new(|| perimeter::taut_paths(part, &mm)),
-                Box::new(|| perimeter::boundary_paths(part, &mm)),
+                Box::new(|| Some(perimeter::boundary_paths(part, &mm))),
             ],
-            PathShape::Taut => vec![Box::new(|| perimeter::taut_paths(part, &mm))],
-            PathShape::Boundary => vec![Box::new(|| perimeter::boundary_paths(part, &mm))],
+            PathShape::Taut => vec![Box::new(|| {
+                perimeter::taut_paths(part, &mm)
+                    .or_else(|| Some(perimeter::boundary_paths(part, &mm)))
+            })],
+            PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, &mm)))],
         },
-        Method::Midpoint => vec![Box::new(|| midpoint::midpoint_on(part, &mm))],
-        Method::Projection => vec![Box::new(|| projection(part, projection::side_test(part)))],
+        Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, &mm)))],
+        Method::Projection => vec![Box::new(|| {
+            Some(projection(part, projection::side_test(part)))
+        })],
         Method::Auto => vec![
             Box::new(|| perimeter::taut_paths(part, &mm)),
-            Box::new(|| perimeter::boundary_paths(part, &mm)),
-            Box::new(|| projection(part, projection::side_test(part))),
-            Box::new(|| midpoint::midpoint_on(part, &mm)),
+            Box::new(|| Some(perimeter::boundary_paths(part, &mm))),
+            Box::new(|| Some(projection(part, projection::side_test(part)))),
+            Box::new(|| Some(midpoint::midpoint_on(part, &mm))),
         ],
     };
     let mut best: Option<(f64, PartPaths)> = None;
     let mut scores = Vec::new();
     for make in candidates {
-        let p = make();
+        // (Taut paths over their budget are no candidate.)
+        let Some(p) = make() else { continue };
         let s = if method == Method::Auto
             || (method == Method::Perimeter && shape == PathShape::Auto)
         {
-            score(&p, part)
+            score_below(&p, part, best.as_ref().map_or(f64::INFINITY, |b| b.0))
         } else {
             f64::NAN
         };
@@ -82,9 +88,32 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
 /// of its area that the outline leaves, plus ten times the largest step backwards of its
 /// growth. Lower is better; 0 is a simple outline that stays inside and grows monotonically.
 pub fn score(paths: &PartPaths, part: &Part) -> f64 {
+    score_below(paths, part, f64::INFINITY)
+}
+
+/// Vertices beyond which a ring's areas are measured on every k-th vertex only: overlaying
+/// outlines of many thousand vertices, bunched and doubled back as in-betweens are, costs far
+/// more than the shares of area it tells (crossings are still counted on every vertex).
+const AREA_VERTICES: usize = 4096;
+
+fn thin(ring: &[Point]) -> Vec<Point> {
+    if ring.len() <= AREA_VERTICES {
+        return ring.to_vec();
+    }
+    let k = ring.len().div_ceil(AREA_VERTICES);
+    ring.iter().step_by(k).copied().collect()
+}
+
+/// Crossings beyond which a candidate is scored by its crossings alone: the areas of an outline
+/// that tangled cannot save it, and overlaying it would cost time quadratic in its size.
+const TANGLED: usize = 100;
+
+/// [`score`], or a lower bound of it once that bound reaches `bound` (the candidate cannot win
+/// then), or once the crossings pass [`TANGLED`].
+pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     let outline = part_ring(part);
     let area = signed_area(&outline).abs().max(1e-12);
-    let region = vec![vec![outline]];
+    let region = vec![vec![thin(&outline)]];
     let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
         .iter()
         .rev()
@@ -101,8 +130,11 @@ pub fn score(paths: &PartPaths, part: &Part) -> f64 {
         };
         let mut ring = paths.section_at(t);
         ring.extend(&back);
-        cross += crossings(std::slice::from_ref(&ring));
-        let m = vec![vec![ring]];
+        cross += crossings_up_to(std::slice::from_ref(&ring), TANGLED + 1);
+        if cross as f64 >= bound || cross > TANGLED {
+            return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
+        }
+        let m = vec![vec![thin(&ring)]];
         let [out, inside] = boolean_areas(
             &m,
             &region,

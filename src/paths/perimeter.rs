@@ -172,7 +172,10 @@ impl Matching {
 pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
     match shape {
         PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
-        PathShape::Taut => taut_paths(part, &Matching::new(part, split)),
+        PathShape::Taut => {
+            let mm = Matching::new(part, split);
+            taut_paths(part, &mm).unwrap_or_else(|| boundary_paths(part, &mm))
+        }
         // (`auto` scores both on one matching.)
         PathShape::Auto => {
             super::auto::build(part, split, super::Method::Perimeter, PathShape::Auto).0
@@ -378,16 +381,28 @@ pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
 }
 
 /// Taut Perimeter paths, on a matching already built.
-pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
+///
+/// `None` where the part cannot be triangulated, or where its taut paths would cost more than
+/// [`taut_budget`] sleeve triangles in all (long thin parts at high resolution, where every
+/// path crosses most of the part): time and memory stay linear, and the boundary paths take
+/// over.
+pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> Option<PartPaths> {
     let k = mm.k0 + mm.k1;
-    let tri = &mm.tri;
-    let walks: Vec<Vec<Point>> = (1..=k)
-        .map(|i| {
-            tri.as_ref()
-                .and_then(|t| t.shortest_path(i, mm.targets[i - 1]))
-                .unwrap_or_else(|| mm.boundary_walk(i))
-        })
-        .collect();
+    let tri = mm.tri.as_ref()?;
+    let mut budget = taut_budget(mm.ring.len());
+    let mut walks: Vec<Vec<Point>> = Vec::with_capacity(k);
+    for i in 1..=k {
+        let walk = match tri.shortest_path_within(i, mm.targets[i - 1], &mut budget) {
+            Some(w) => w,
+            None if budget == 0 => return None,
+            None => {
+                let w = mm.boundary_walk(i);
+                budget = budget.checked_sub(w.len())?;
+                w
+            }
+        };
+        walks.push(walk);
+    }
     let lens: Vec<f64> = walks
         .iter()
         .map(|w| crate::geometry::polygon::chain_length(w))
@@ -413,7 +428,13 @@ pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> PartPaths {
             VertexPath::new(w, &[(0.0, 0.0), (u0, 0.0), (u1, 1.0), (1.0, 1.0)])
         })
         .collect();
-    mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Taut))
+    Some(mm.part_paths(part, paths, super::Used::Perimeter(PathShape::Taut)))
+}
+
+/// The sleeve triangles all of a part's taut paths may cost together: 64 per ring vertex, and
+/// at least 2²⁰ (about a million, so parts of a thousand vertices or so always get them).
+pub fn taut_budget(ring_len: usize) -> usize {
+    ring_len.saturating_mul(64).max(1 << 20)
 }
 
 #[cfg(test)]
