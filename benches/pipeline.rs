@@ -1,25 +1,56 @@
-//! Benchmarks of the pipeline's stages and the whole morph, on a real pair and on a generated
-//! long spiral, at several vertex counts.
+//! Benchmarks of the pipeline's stages and the whole morph at about 200, 2,000, 20,000 and
+//! 200,000 vertices, on a generated disc → star, a generated long spiral arm and a real pair,
+//! and of PNG frames against resvg's own render and encode of the same frames.
 //!
-//! `cargo bench --bench pipeline`
+//! `cargo bench --bench pipeline` (all), or e.g. `cargo bench --bench pipeline -- stages/`
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
 use svgmorph::geometry::{Point, Region};
-use svgmorph::{input, Density, Morph, Options};
+use svgmorph::output::smil::{animated_svg, static_svg, Animation, Repeat};
+use svgmorph::{input, Density, Easing, Morph, Options};
 
-/// A disc and a disc with a spiral arm of `turns` turns growing out of it.
-fn spiral_pair(turns: f64) -> (Region, Region) {
-    let disc = |r: f64| -> Vec<Point> {
-        (0..720)
-            .map(|i| {
-                let a = std::f64::consts::TAU * i as f64 / 720.0;
-                Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
-            })
-            .collect()
+const SIZES: [usize; 4] = [200, 2_000, 20_000, 200_000];
+
+fn ring(n: usize, radius: impl Fn(f64) -> f64) -> Vec<Point> {
+    (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            let r = radius(a);
+            Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
+        })
+        .collect()
+}
+
+/// A disc and a five-pointed star that cross it, as SVG documents of `n` vertices each.
+fn disc_star_svg(n: usize) -> (String, String) {
+    let doc = |pts: Vec<Point>| {
+        let d: Vec<String> = pts
+            .iter()
+            .map(|p| format!("{:.4} {:.4}", p.x, p.y))
+            .collect();
+        format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><path d="M{}Z"/></svg>"#,
+            d.join(" L")
+        )
     };
-    // The arm: an Archimedean spiral band of width 3 starting at the disc's rim.
+    (
+        doc(ring(n, |_| 50.0)),
+        doc(ring(n, |a| 50.0 + 22.0 * (5.0 * a + 0.3).sin())),
+    )
+}
+
+fn disc_star(n: usize) -> (Region, Region) {
+    (
+        vec![vec![ring(n, |_| 50.0)]],
+        vec![vec![ring(n, |a| 50.0 + 22.0 * (5.0 * a + 0.3).sin())]],
+    )
+}
+
+/// A disc and a disc with a spiral arm of three turns growing out of it.
+fn spiral_pair() -> (Region, Region) {
+    let turns = 3.0;
     let steps = (turns * 720.0) as usize;
     let arm = |off: f64| -> Vec<Point> {
         (0..=steps)
@@ -32,7 +63,7 @@ fn spiral_pair(turns: f64) -> (Region, Region) {
     };
     let mut band = arm(0.0);
     band.extend(arm(3.0).into_iter().rev());
-    let a = vec![vec![disc(40.0)]];
+    let a = vec![vec![ring(720, |_| 40.0)]];
     let b = svgmorph::overlap::boolean(
         &a,
         &vec![vec![band]],
@@ -49,23 +80,42 @@ fn corpus_pair() -> Option<(Region, Region)> {
     Some((a.region, b.region))
 }
 
+fn options(points: usize) -> Options {
+    Options {
+        density: Density::Points(points),
+        ..Options::default()
+    }
+}
+
+fn anim() -> Animation {
+    Animation {
+        keyframes: 60,
+        duration: 2.0,
+        repeat: Repeat::Count(1.0),
+        easing: Easing::EaseInOut,
+        decimals: 2,
+    }
+}
+
 fn whole_morph(c: &mut Criterion) {
     let mut g = c.benchmark_group("morph");
     g.sample_size(10);
-    // The spiral's outline is long: under 1,000 points its disc is too coarse to trace.
-    let pairs = [
-        ("tentacles", corpus_pair(), vec![200usize, 2000]),
-        ("spiral", Some(spiral_pair(3.0)), vec![2000, 8000]),
-    ];
-    for (name, pair, counts) in pairs {
-        let Some((a, b)) = pair else { continue };
-        for points in counts {
-            let options = Options {
-                density: Density::Points(points),
-                ..Options::default()
-            };
-            g.bench_with_input(BenchmarkId::new(name, points), &points, |bench, _| {
-                bench.iter(|| Morph::new(black_box(&a), black_box(&b), &options).unwrap())
+    let tentacles = corpus_pair();
+    let spiral = spiral_pair();
+    for n in SIZES {
+        let (a, b) = disc_star(n);
+        g.bench_with_input(BenchmarkId::new("disc-star", n), &n, |bench, &n| {
+            bench.iter(|| Morph::new(black_box(&a), black_box(&b), &options(n)).unwrap())
+        });
+        // The spiral's outline is long: under 2,000 points its arm is too coarse to trace.
+        if n >= 2_000 {
+            g.bench_with_input(BenchmarkId::new("spiral", n), &n, |bench, &n| {
+                bench.iter(|| Morph::new(&spiral.0, &spiral.1, &options(n)).unwrap())
+            });
+        }
+        if let Some((a, b)) = tentacles.as_ref().filter(|_| n <= 20_000) {
+            g.bench_with_input(BenchmarkId::new("tentacles", n), &n, |bench, &n| {
+                bench.iter(|| Morph::new(a, b, &options(n)).unwrap())
             });
         }
     }
@@ -75,43 +125,89 @@ fn whole_morph(c: &mut Criterion) {
 fn stages(c: &mut Criterion) {
     let mut g = c.benchmark_group("stages");
     g.sample_size(10);
-    let svg = std::fs::read(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/tentacles.svg"),
-    )
-    .unwrap();
-    g.bench_function("parse+flatten tentacles.svg", |bench| {
-        bench.iter(|| input::parse(black_box(&svg), std::path::Path::new("t.svg")).unwrap())
-    });
-    let (a, b) = spiral_pair(3.0);
-    g.bench_function("overlap spiral", |bench| {
-        bench.iter(|| svgmorph::overlap::overlap(black_box(&a), black_box(&b)))
-    });
-    let m = Morph::new(
-        &a,
-        &b,
-        &Options {
-            density: Density::Points(2000),
-            ..Options::default()
-        },
-    )
-    .unwrap();
-    g.bench_function("rings_at spiral 2000", |bench| {
-        bench.iter(|| m.rings_at(black_box(0.37)))
-    });
-    let anim = svgmorph::output::smil::Animation {
-        keyframes: 60,
-        duration: 2.0,
-        repeat: svgmorph::output::smil::Repeat::Count(1.0),
-        easing: svgmorph::Easing::EaseInOut,
-        decimals: 2,
-    };
+    for n in SIZES {
+        let (sa, _) = disc_star_svg(n);
+        g.bench_with_input(BenchmarkId::new("parse+flatten", n), &n, |bench, _| {
+            bench.iter(|| input::parse(black_box(sa.as_bytes()), "a.svg".as_ref()).unwrap())
+        });
+        let (a, b) = disc_star(n);
+        g.bench_with_input(BenchmarkId::new("overlap", n), &n, |bench, _| {
+            bench.iter(|| svgmorph::overlap::overlap(black_box(&a), black_box(&b)))
+        });
+        let ov = svgmorph::overlap::overlap(&a, &b);
+        g.bench_with_input(BenchmarkId::new("core+parts", n), &n, |bench, _| {
+            bench.iter(|| svgmorph::chains::layout(black_box(&ov)).unwrap())
+        });
+        let m = Morph::new(&a, &b, &options(n)).unwrap();
+        g.bench_with_input(BenchmarkId::new("rings_at", n), &n, |bench, _| {
+            bench.iter(|| m.rings_at(black_box(0.37)))
+        });
+        let vb = kurbo::Rect::new(0.0, 0.0, 200.0, 200.0);
+        let paint = input::Paint::default();
+        g.bench_with_input(BenchmarkId::new("write 60 keyframes", n), &n, |bench, _| {
+            bench.iter(|| animated_svg(&m, vb, (paint, paint), &anim()))
+        });
+    }
+    g.finish();
+}
+
+/// svgmorph's 60 PNG frames, written, against resvg alone rendering and encoding the same 60
+/// frames (their SVG prepared beforehand) and not writing them, both on every core.
+fn frames(c: &mut Criterion) {
+    use rayon::prelude::*;
+    let mut g = c.benchmark_group("frames");
+    g.sample_size(10);
+    let Some((a, b)) = corpus_pair() else { return };
+    let m = Morph::new(&a, &b, &Options::default()).unwrap();
     let vb = kurbo::Rect::new(0.0, 0.0, 200.0, 200.0);
     let paint = input::Paint::default();
-    g.bench_function("write 60 keyframes spiral 2000", |bench| {
-        bench.iter(|| svgmorph::output::smil::animated_svg(&m, vb, (paint, paint), &anim))
+    let size = (512, 512);
+    let dir = tempfile::tempdir().unwrap();
+    g.bench_function("svgmorph 60 frames 512px written", |bench| {
+        bench.iter(|| {
+            svgmorph::output::frames::write_frames(
+                &[(&m, (paint, paint))],
+                vb,
+                dir.path(),
+                60,
+                Easing::EaseInOut,
+                size,
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("svgmorph 60 frames 512px not written", |bench| {
+        bench.iter(|| {
+            svgmorph::timeline::key_times(60)
+                .into_par_iter()
+                .for_each(|x| {
+                    let layers = [(&m, (paint, paint))];
+                    let t = Easing::EaseInOut.apply(x);
+                    let pixmap =
+                        svgmorph::output::frames::render_layers(&layers, vb, t, size).unwrap();
+                    black_box(pixmap.encode_png().unwrap());
+                })
+        })
+    });
+    let svgs: Vec<String> = svgmorph::timeline::key_times(60)
+        .into_iter()
+        .map(|x| static_svg(&m, vb, (paint, paint), Easing::EaseInOut.apply(x), 6))
+        .collect();
+    g.bench_function("resvg alone 60 frames 512px", |bench| {
+        bench.iter(|| {
+            svgs.par_iter().for_each(|svg| {
+                let tree = usvg::Tree::from_str(svg, &usvg::Options::default()).unwrap();
+                let mut pixmap = resvg::tiny_skia::Pixmap::new(size.0, size.1).unwrap();
+                let s = tree.size();
+                let scale = (size.0 as f32 / s.width()).min(size.1 as f32 / s.height());
+                let ts = resvg::tiny_skia::Transform::from_scale(scale, scale);
+                resvg::render(&tree, ts, &mut pixmap.as_mut());
+                black_box(pixmap.encode_png().unwrap());
+            })
+        })
     });
     g.finish();
 }
 
-criterion_group!(benches, whole_morph, stages);
+criterion_group!(benches, whole_morph, stages, frames);
 criterion_main!(benches);

@@ -200,14 +200,28 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     if let Some(dir) = &args.frames {
-        let written = frames::write_frames(
+        // A progress bar on a terminal (indicatif draws nothing when standard error is not one).
+        let bar = if args.quiet {
+            indicatif::ProgressBar::hidden()
+        } else {
+            indicatif::ProgressBar::new(u64::from(args.keyframes)).with_style(
+                indicatif::ProgressStyle::with_template(
+                    "svgmorph: frames {bar:32} {pos}/{len} {elapsed_precise} (eta {eta})",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            )
+        };
+        let written = frames::write_frames_with(
             &layers,
             view_box,
             dir,
             args.keyframes as usize,
             args.easing,
             args.size,
-        )?;
+            &|| bar.inc(1),
+        );
+        bar.finish_and_clear();
+        let written = written?;
         if !args.quiet {
             eprintln!(
                 "svgmorph: wrote {} frames to {}",

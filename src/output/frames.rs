@@ -1,7 +1,7 @@
 //! PNG frames rendered with resvg, one per keyframe, on all cores.
 
 use super::smil::{static_svg_layers, Layer};
-use super::write_atomic;
+use super::write_atomic_unsynced;
 use crate::error::{Error, Result};
 use crate::input::Paint;
 use crate::timeline::{key_times, Easing};
@@ -55,6 +55,20 @@ pub fn write_frames(
     easing: Easing,
     size: (u32, u32),
 ) -> Result<Vec<PathBuf>> {
+    write_frames_with(layers, view_box, dir, count, easing, size, &|| {})
+}
+
+/// [`write_frames`], calling `done` after each frame is written (from any thread, in any
+/// order): for a progress bar.
+pub fn write_frames_with(
+    layers: &[Layer],
+    view_box: Rect,
+    dir: &Path,
+    count: usize,
+    easing: Easing,
+    size: (u32, u32),
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|source| Error::Io {
         path: dir.to_path_buf(),
         source,
@@ -68,7 +82,8 @@ pub fn write_frames(
             let png = pixmap.encode_png().map_err(|e| {
                 Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display()))
             })?;
-            write_atomic(&path, &png)?;
+            write_atomic_unsynced(&path, &png)?;
+            done();
             Ok(path)
         })
         .collect()

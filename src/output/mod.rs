@@ -137,6 +137,17 @@ pub fn default_decimals(px_per_unit: f64) -> usize {
 /// A path that exists but is not a regular file (a device such as `/dev/null`, a pipe) is
 /// written in place: renaming over it would replace the device with a file.
 pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
+    write_replacing(path, data, true)
+}
+
+/// [`write_atomic`] without waiting for the data to reach the disk: a reader never sees a
+/// half-written file, but a power cut may lose it. For frames, which are many, small and made
+/// again at will.
+pub fn write_atomic_unsynced(path: &Path, data: &[u8]) -> Result<()> {
+    write_replacing(path, data, false)
+}
+
+fn write_replacing(path: &Path, data: &[u8], sync: bool) -> Result<()> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
@@ -167,7 +178,9 @@ pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
         tmp.as_file().set_permissions(p).map_err(io)?;
     }
     tmp.write_all(data).map_err(io)?;
-    tmp.as_file().sync_all().map_err(io)?;
+    if sync {
+        tmp.as_file().sync_all().map_err(io)?;
+    }
     tmp.persist(path).map_err(|e| io(e.error))?;
     Ok(())
 }
