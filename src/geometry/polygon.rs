@@ -187,20 +187,36 @@ pub fn cut_loops(chain: &mut [Point], max_span: usize) {
     if n < 4 {
         return;
     }
+    // Up to 32 loops, shortest first. Loops whose edge ranges are disjoint do not touch each
+    // other, so each round cuts all of those it can and one sweep finds the crossings anew.
+    let mut cut = 0;
     for _ in 0..32 {
         let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
-        // The crossing with the shortest loop, among edges at most `max_span` apart.
         let Some(found) = chain_crossings(chain, tol, 64) else {
             return;
         };
-        let best = found
+        let mut loops: Vec<(usize, usize)> = found
             .into_iter()
             .filter(|&(i, j)| j - i >= 2 && j - i <= max_span)
-            .min_by_key(|&(i, j)| (j - i, i));
-        let Some((i, j)) = best else { return };
-        let x = intersection(chain[i], chain[i + 1], chain[j], chain[j + 1]);
-        for p in chain[i + 1..=j].iter_mut() {
-            *p = x;
+            .collect();
+        if loops.is_empty() {
+            return;
+        }
+        loops.sort_by_key(|&(i, j)| (j - i, i));
+        let mut taken: Vec<(usize, usize)> = Vec::new();
+        for (i, j) in loops {
+            if cut == 32 {
+                return;
+            }
+            if taken.iter().any(|&(a, b)| i <= b && a <= j) {
+                continue;
+            }
+            let x = intersection(chain[i], chain[i + 1], chain[j], chain[j + 1]);
+            for p in chain[i + 1..=j].iter_mut() {
+                *p = x;
+            }
+            taken.push((i, j));
+            cut += 1;
         }
     }
 }
