@@ -57,26 +57,24 @@ pub fn overlap(a: &Region, b: &Region) -> Overlap {
 
 /// Applies one boolean operation to two regions (used by the quality measures).
 pub fn boolean(a: &Region, b: &Region, rule: OverlayRule) -> Region {
+    region_from_xy(plain_overlay(a, b).overlay(rule, FillRule::NonZero))
+}
+
+/// An overlay of two regions with i_overlay's default options (output simplified).
+fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
     let (a, b) = (region_to_xy(a), region_to_xy(b));
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+    FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
         &a,
         &b,
         OverlayOptions::default(),
         Solver::default(),
-    );
-    region_from_xy(ov.overlay(rule, FillRule::NonZero))
+    )
 }
 
 /// Areas of several boolean combinations of the same two regions, from one overlay graph (the
 /// costly part, splitting segments at their crossings, is done once).
 pub fn boolean_areas<const N: usize>(a: &Region, b: &Region, rules: [OverlayRule; N]) -> [f64; N] {
-    let (a, b) = (region_to_xy(a), region_to_xy(b));
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
-        &a,
-        &b,
-        OverlayOptions::default(),
-        Solver::default(),
-    );
+    let mut ov = plain_overlay(a, b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];
     };

@@ -460,3 +460,22 @@ fn shapes_pair_by_order_or_id_each_with_its_paint() {
         }
     }
 }
+
+#[test]
+fn boundary_fronts_end_exactly_where_levels_round() {
+    // The front once compared levels with top − span, which rounding can leave just above the
+    // deepest level: the end guard then refused this morph.
+    let a = corpus("resvg-tests/shapes/path/negative-sweep-flag-value.svg");
+    let b = data("disc.svg");
+    let o = svgmorph(&[
+        &a,
+        &b,
+        "-o",
+        "-",
+        "--method",
+        "perimeter",
+        "--paths",
+        "boundary",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

@@ -204,12 +204,13 @@ pub(crate) fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
 #[derive(Clone, Debug)]
 pub struct Front {
     ring: Vec<Point>,
-    levels: Vec<f64>,
+    /// The progress at which the front passes each ring vertex: (top − level) / span, in
+    /// [0, 1]. Comparing progress (not levels) keeps the end frames exact: the front is past
+    /// no vertex at u = 0 but those above it, and past every vertex only after u = 1.
+    passed: Vec<f64>,
     targets: Vec<usize>,
     k0: usize,
     k1: usize,
-    top: f64,
-    span: f64,
 }
 
 impl Front {
@@ -217,14 +218,13 @@ impl Front {
         let lvl = &mm.levels;
         let top = lvl.iter().copied().fold(0.0f64, f64::max);
         let bottom = lvl.iter().copied().fold(0.0f64, f64::min);
+        let span = (top - bottom).max(1e-12);
         Front {
             ring: mm.ring.clone(),
-            levels: mm.levels.clone(),
+            passed: lvl.iter().map(|&l| (top - l) / span).collect(),
             targets: mm.targets.clone(),
             k0: mm.k0,
             k1: mm.k1,
-            top,
-            span: (top - bottom).max(1e-12),
         }
     }
 
@@ -235,7 +235,7 @@ impl Front {
 
     /// Appends the positions of the moving vertices, in ring order, at progress `u`.
     pub fn positions_at(&self, u: f64, out: &mut Vec<Point>) {
-        let f = self.top - u.clamp(0.0, 1.0) * self.span;
+        let f = u.clamp(0.0, 1.0);
         let base = out.len();
         out.resize(base + self.moving(), Point::ZERO);
         let (o0, o1) = out[base..].split_at_mut(self.k0);
@@ -248,7 +248,8 @@ impl Front {
     /// …, target). The pass runs from the deepest target back to the vertex furthest out, so
     /// it meets every walk backwards: when it reaches a vertex, the last position it saw below
     /// the front is the first one that vertex's walk reaches.
-    fn place_side(&self, f: f64, first: usize, count: usize, down: bool, out: &mut [Point]) {
+    fn place_side(&self, u: f64, first: usize, count: usize, down: bool, out: &mut [Point]) {
+        let f = u;
         if count == 0 {
             return;
         }
@@ -277,27 +278,28 @@ impl Front {
                 first + count - 1 - j
             }
         };
+        // The last pass position the front has passed, and the latest passing since.
         let mut below: Option<usize> = None;
-        let mut since = f64::INFINITY;
+        let mut since = f64::NEG_INFINITY;
         let mut next = 0usize;
         for p in 0..=deepest {
             let ri = at(p);
-            let l = self.levels[ri];
+            let l = self.passed[ri];
             if next < count && p == deepest - (count - 1 - next) {
                 let i = vertex(next);
                 debug_assert_eq!(i, ri);
                 let target = self.targets[i - 1];
                 // Pass position of the target: its walk is positions p_t..=p, backwards.
                 let p_t = p - self.steps(i, target, down);
-                out[i - first] = if l < f {
+                out[i - first] = if l > f {
                     self.ring[i]
                 } else {
                     match below {
                         Some(b) if b >= p_t => {
-                            // The walk passes b + 1 (level ≥ f, running minimum m) then b.
-                            let m = since.min(l);
+                            // The walk passes b + 1 (passed at m ≤ f at the latest) then b.
+                            let m = since.max(l);
                             let (a, c) = (self.ring[at(b + 1)], self.ring[at(b)]);
-                            let w = ((m - f) / (m - self.levels[at(b)])).clamp(0.0, 1.0);
+                            let w = ((f - m) / (self.passed[at(b)] - m)).clamp(0.0, 1.0);
                             if w == 0.0 {
                                 a
                             } else {
@@ -309,11 +311,11 @@ impl Front {
                 };
                 next += 1;
             }
-            if l < f {
+            if l > f {
                 below = Some(p);
-                since = f64::INFINITY;
+                since = f64::NEG_INFINITY;
             } else {
-                since = since.min(l);
+                since = since.max(l);
             }
         }
     }
@@ -553,6 +555,14 @@ mod tests {
             }
             let mm = Matching::new(&p, crate::distance::split_by_count(&p));
             let front = Front::new(&mm);
+            // The ends are exact, bit for bit.
+            let mut at0 = Vec::new();
+            front.positions_at(0.0, &mut at0);
+            assert_eq!(at0, mm.ring[1..=mm.k0 + mm.k1]);
+            let mut at1 = Vec::new();
+            front.positions_at(1.0, &mut at1);
+            let ends: Vec<Point> = mm.targets.iter().map(|&t| mm.ring[t]).collect();
+            assert_eq!(at1, ends);
             for s in 0..=40 {
                 let u = s as f64 / 40.0;
                 let mut got = Vec::new();
