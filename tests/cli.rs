@@ -13,6 +13,13 @@ fn svgmorph(args: &[&str]) -> Output {
         .expect("runs")
 }
 
+/// Runs svgmorph and asserts that it succeeded (showing what it printed if not).
+fn succeeds(args: &[&str]) -> Output {
+    let o = svgmorph(args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    o
+}
+
 fn corpus(rel: &str) -> String {
     common::corpus().join(rel).to_string_lossy().into_owned()
 }
@@ -139,10 +146,8 @@ fn shapes_apart_morph_after_moving_one_onto_the_other() {
         corpus("synthetic/disc-a.svg"),
         corpus("synthetic/disc-far.svg"),
     );
-    let o = svgmorph(&[&a, &b, "-o", "-"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let o = svgmorph(&[&a, &b, "-o", "-", "--offset", "-180,0"]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    succeeds(&[&a, &b, "-o", "-"]);
+    succeeds(&[&a, &b, "-o", "-", "--offset", "-180,0"]);
     let o = svgmorph(&[&a, &b, "-o", "-", "--offset", "60"]);
     assert_eq!(o.status.code(), Some(2));
 }
@@ -164,8 +169,7 @@ fn contained_shapes_morph_through_a_slit() {
         corpus("synthetic/square.svg"),
         corpus("synthetic/disc-big.svg"),
     );
-    let o = svgmorph(&[&a, &b, "-o", "-"]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = succeeds(&[&a, &b, "-o", "-"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("<animate"));
 }
 
@@ -226,7 +230,7 @@ fn numbers(d: &str) -> Vec<String> {
 
 #[test]
 fn smil_keyframes_share_one_command_structure() {
-    let o = svgmorph(&[
+    let o = succeeds(&[
         &corpus("synthetic/body.svg"),
         &corpus("synthetic/tentacles.svg"),
         "-o",
@@ -236,7 +240,6 @@ fn smil_keyframes_share_one_command_structure() {
         "--repeat",
         "indefinite",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(!text.contains("NaN") && !text.contains("inf"));
     let doc = usvg::roxmltree::Document::parse(&text).expect("well-formed XML");
@@ -293,13 +296,12 @@ fn colour_animates_when_the_documents_differ() {
     let red = dir.join("red.svg");
     std::fs::write(&red, r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><rect x="60" y="60" width="80" height="80" fill="#ff0000"/></svg>"##).unwrap();
     let out = dir.join("anim.svg");
-    let o = svgmorph(&[
+    succeeds(&[
         &corpus("synthetic/square.svg"),
         red.to_str().unwrap(),
         "-o",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.contains(r#"attributeName="fill""#), "{text}");
     assert!(text.contains("#336699") && text.contains("#ff0000"));
@@ -308,7 +310,7 @@ fn colour_animates_when_the_documents_differ() {
 #[test]
 fn frames_are_written_at_the_requested_size() {
     let dir = scratch("frames");
-    let o = svgmorph(&[
+    succeeds(&[
         &corpus("synthetic/disc-a.svg"),
         &corpus("synthetic/disc-b.svg"),
         "--frames",
@@ -318,7 +320,6 @@ fn frames_are_written_at_the_requested_size() {
         "--keyframes",
         "4",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -395,13 +396,12 @@ fn deep_nesting_fails_cleanly_or_morphs() {
 #[test]
 fn a_self_intersecting_ring_is_read_by_its_fill_rule() {
     // The bowtie: two triangles under nonzero, as a renderer draws it.
-    let o = svgmorph(&[
+    let o = succeeds(&[
         &corpus("synthetic/bowtie.svg"),
         &corpus("synthetic/bowtie.svg"),
         "-o",
         "-",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     let doc = usvg::roxmltree::Document::parse(&text).unwrap();
     let d = doc
@@ -422,8 +422,7 @@ fn writing_to_a_device_writes_through_it() {
         corpus("synthetic/square.svg"),
         corpus("synthetic/disc-a.svg"),
     );
-    let o = svgmorph(&[&a, &b, "-o", "/dev/null"]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    succeeds(&[&a, &b, "-o", "/dev/null"]);
     assert!(std::fs::metadata("/dev/null")
         .unwrap()
         .file_type()
@@ -467,7 +466,7 @@ fn boundary_fronts_end_exactly_where_levels_round() {
     // deepest level: the end guard then refused this morph.
     let a = corpus("resvg-tests/shapes/path/negative-sweep-flag-value.svg");
     let b = data("disc.svg");
-    let o = svgmorph(&[
+    succeeds(&[
         &a,
         &b,
         "-o",
@@ -477,5 +476,4 @@ fn boundary_fronts_end_exactly_where_levels_round() {
         "--paths",
         "boundary",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
 }

@@ -303,9 +303,6 @@ impl Triangulation {
     }
 }
 
-/// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
-/// straight line from the virtual source that is da from a and db from b, on the far side of
-/// a–b from c, when that line crosses a–b; otherwise along an edge.
 /// Parents and depths of the dual graph's breadth-first trees, one per connected component.
 fn dual_tree(nbr: &[[usize; 3]]) -> (Vec<usize>, Vec<u32>) {
     let mut parent = vec![NONE; nbr.len()];
@@ -330,6 +327,9 @@ fn dual_tree(nbr: &[[usize; 3]]) -> (Vec<usize>, Vec<u32>) {
     (parent, depth)
 }
 
+/// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
+/// straight line from the virtual source that is da from a and db from b, on the far side of
+/// a–b from c, when that line crosses a–b; otherwise along an edge.
 fn across(a: Point, da: f64, b: Point, db: f64, c: Point) -> f64 {
     let along = (da + a.distance(c)).min(db + b.distance(c));
     let l = a.distance(b);

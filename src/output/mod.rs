@@ -52,17 +52,13 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
             let cur = (q(p.x), q(p.y));
             if i == 0 {
                 d.push('M');
-                push_scaled(&mut d, cur.0, decimals);
+                push_separated(&mut d, cur.0, decimals);
                 push_separated(&mut d, cur.1, decimals);
                 if ring.len() > 1 {
                     d.push('l');
                 }
             } else {
-                if i == 1 {
-                    push_scaled(&mut d, cur.0 - prev.0, decimals);
-                } else {
-                    push_separated(&mut d, cur.0 - prev.0, decimals);
-                }
+                push_separated(&mut d, cur.0 - prev.0, decimals);
                 push_separated(&mut d, cur.1 - prev.1, decimals);
             }
             prev = cur;

@@ -109,7 +109,7 @@ fn thin(ring: &[Point]) -> Vec<Point> {
 const TANGLED: usize = 100;
 
 /// [`score`], or a lower bound of it once that bound reaches `bound` (the candidate cannot win
-/// then), or once the crossings pass [`TANGLED`].
+/// then), or once the crossings pass 100 (`TANGLED`).
 pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     let outline = part_ring(part);
     let area = signed_area(&outline).abs().max(1e-12);

@@ -13,11 +13,12 @@
 //!
 //! Timing ("Time along a path" in the design notes). Uniform speed along every path makes long
 //! paths overtake short ones and collapses a side to a needle half-way, so neither shape uses it:
-//! - Boundary paths use one front per part, by arc length per side: a level λ runs from 1 at a
-//!   side's top vertex through 0 at its intersection vertex to −1 at its deepest C_in vertex;
-//!   the front f = 1 − 2u sweeps it, and each vertex sits at max(target, min(start, f)).
-//!   Both sides use fractions of their own length, so the front stays across the part even when
-//!   its inner wall is shorter than its outer wall.
+//! - Boundary paths use one front per part ([`Front`]) over the levels (`levels`): depth
+//!   inside the part, positive on C_out, negative on C_in, 0 at the intersection vertices. The
+//!   front sweeps from the highest level to the lowest at constant speed, and each vertex sits
+//!   on its walk where the walk's level first falls below the front, never before its start nor
+//!   past its target. Depth keeps both walls of an arm level with each other, so the front
+//!   stays across the part even when its inner wall is shorter than its outer wall.
 //! - Taut paths keep every vertex a common distance L = (1 − u)·L_max short of its target (a
 //!   front parallel to C_in, like a growth front); along each side a vertex never waits for a
 //!   longer one further out, so the side peels off in order.
@@ -235,21 +236,20 @@ impl Front {
 
     /// Appends the positions of the moving vertices, in ring order, at progress `u`.
     pub fn positions_at(&self, u: f64, out: &mut Vec<Point>) {
-        let f = u.clamp(0.0, 1.0);
+        let u = u.clamp(0.0, 1.0);
         let base = out.len();
         out.resize(base + self.moving(), Point::ZERO);
         let (o0, o1) = out[base..].split_at_mut(self.k0);
-        self.place_side(f, 1, self.k0, true, o0);
-        self.place_side(f, self.k0 + 1, self.k1, false, o1);
+        self.place_side(u, 1, self.k0, true, o0);
+        self.place_side(u, self.k0 + 1, self.k1, false, o1);
     }
 
     /// Places the `count` vertices from ring index `first` on, which walk down the ring
     /// indices (side 0: i, i − 1, …, 0, len − 1, …, target) or up (side 1: i, …, k + 1, k + 2,
     /// …, target). The pass runs from the deepest target back to the vertex furthest out, so
-    /// it meets every walk backwards: when it reaches a vertex, the last position it saw below
-    /// the front is the first one that vertex's walk reaches.
+    /// it meets every walk backwards: when it reaches a vertex, the last position it saw that
+    /// the front has not passed yet is the first one that vertex's walk reaches.
     fn place_side(&self, u: f64, first: usize, count: usize, down: bool, out: &mut [Point]) {
-        let f = u;
         if count == 0 {
             return;
         }
@@ -278,9 +278,10 @@ impl Front {
                 first + count - 1 - j
             }
         };
-        // The last pass position the front has passed, and the latest passing since.
-        let mut below: Option<usize> = None;
-        let mut since = f64::NEG_INFINITY;
+        // The last pass position the front has not passed yet at u, and the latest progress
+        // at which it passed a position since.
+        let mut ahead: Option<usize> = None;
+        let mut latest = f64::NEG_INFINITY;
         let mut next = 0usize;
         for p in 0..=deepest {
             let ri = at(p);
@@ -291,31 +292,28 @@ impl Front {
                 let target = self.targets[i - 1];
                 // Pass position of the target: its walk is positions p_t..=p, backwards.
                 let p_t = p - self.steps(i, target, down);
-                out[i - first] = if l > f {
+                out[i - first] = if l > u {
                     self.ring[i]
                 } else {
-                    match below {
+                    match ahead {
                         Some(b) if b >= p_t => {
-                            // The walk passes b + 1 (passed at m ≤ f at the latest) then b.
-                            let m = since.max(l);
+                            // The walk passes b + 1 (passed at m ≤ u at the latest) then b;
+                            // w = 0 gives a exactly.
+                            let m = latest.max(l);
                             let (a, c) = (self.ring[at(b + 1)], self.ring[at(b)]);
-                            let w = ((f - m) / (self.passed[at(b)] - m)).clamp(0.0, 1.0);
-                            if w == 0.0 {
-                                a
-                            } else {
-                                a + (c - a) * w
-                            }
+                            let w = ((u - m) / (self.passed[at(b)] - m)).clamp(0.0, 1.0);
+                            a + (c - a) * w
                         }
                         _ => self.ring[target],
                     }
                 };
                 next += 1;
             }
-            if l > f {
-                below = Some(p);
-                since = f64::NEG_INFINITY;
+            if l > u {
+                ahead = Some(p);
+                latest = f64::NEG_INFINITY;
             } else {
-                since = since.max(l);
+                latest = latest.max(l);
             }
         }
     }
