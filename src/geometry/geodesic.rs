@@ -10,6 +10,16 @@ use std::collections::{BinaryHeap, VecDeque};
 
 const NONE: usize = usize::MAX;
 
+/// Why two triangles have no sleeve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum NoSleeve {
+    /// The chain between them is longer than allowed.
+    TooLong,
+    /// They are in separate pieces of the triangulation (a ring that pinches).
+    Apart,
+}
+use NoSleeve::{Apart, TooLong};
+
 /// A triangulated simple polygon.
 #[derive(Clone, Debug)]
 pub struct Triangulation {
@@ -89,9 +99,8 @@ impl Triangulation {
     }
 
     /// [`Self::shortest_path`], if its sleeve has at most `budget` triangles; the sleeve's
-    /// length is taken off the budget. `None` with the budget set to 0 once it would run out
-    /// (or the two vertices are not joined), `None` with the budget kept if a vertex has no
-    /// triangulated neighbour.
+    /// length is taken off the budget. `None` with the budget set to 0 once it would run out,
+    /// `None` with the budget kept if the two vertices are not joined.
     pub fn shortest_path_within(
         &self,
         a: usize,
@@ -139,11 +148,13 @@ impl Triangulation {
 
     /// Funnel algorithm between two triangulated vertices.
     fn funnel(&self, a: usize, b: usize, budget: &mut usize) -> Option<Vec<Point>> {
-        let Some(mut sleeve) = self.tree_sleeve(self.around[a][0], self.around[b][0], *budget)
-        else {
-            // Out of budget, or no chain at all: either way nothing more is spent.
-            *budget = 0;
-            return None;
+        let mut sleeve = match self.tree_sleeve(self.around[a][0], self.around[b][0], *budget) {
+            Ok(sleeve) => sleeve,
+            Err(Apart) => return None,
+            Err(TooLong) => {
+                *budget = 0;
+                return None;
+            }
         };
         // Start at the last triangle round `a` and end at the first round `b`.
         let first = sleeve
@@ -160,33 +171,30 @@ impl Triangulation {
         self.pull(self.pts[a], self.pts[b], &sleeve)
     }
 
-    /// The triangles from `s` to `t` along the dual tree, if there are at most `limit` + 1
-    /// of them (the triangles of a simple polygon form a tree: one chain joins any two).
-    fn tree_sleeve(&self, s: usize, t: usize, limit: usize) -> Option<Vec<usize>> {
+    /// The triangles from `s` to `t` along the dual tree (the triangles of a simple polygon
+    /// form a tree: one chain joins any two), if there are at most `limit` + 1 of them.
+    fn tree_sleeve(&self, s: usize, t: usize, limit: usize) -> Result<Vec<usize>, NoSleeve> {
         let (mut a, mut b) = (s, t);
         let (mut up, mut down) = (vec![a], vec![b]);
         while a != b {
             if up.len() + down.len() > limit.saturating_add(2) {
-                return None;
+                return Err(TooLong);
             }
-            if self.depth[a] >= self.depth[b] {
-                a = self.parent[a];
-                if a == NONE {
-                    return None;
-                }
-                up.push(a);
+            let (end, side) = if self.depth[a] >= self.depth[b] {
+                (&mut a, &mut up)
             } else {
-                b = self.parent[b];
-                if b == NONE {
-                    return None;
-                }
-                down.push(b);
+                (&mut b, &mut down)
+            };
+            *end = self.parent[*end];
+            if *end == NONE {
+                return Err(Apart);
             }
+            side.push(*end);
         }
         // `a == b` is the meeting triangle, last of both lists.
         down.pop();
         up.extend(down.into_iter().rev());
-        Some(up)
+        Ok(up)
     }
 
     /// String-pulls from `p` in the sleeve's first triangle to `q` in its last.
@@ -225,7 +233,7 @@ impl Triangulation {
     /// The shortest path inside the polygon between two points in it.
     pub fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
         let (tp, tq) = (self.locate(p)?, self.locate(q)?);
-        let sleeve = self.tree_sleeve(tp, tq, usize::MAX)?;
+        let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
         let mut path = self.pull(p, q, &sleeve)?;
         path.dedup();
         Some(path)
