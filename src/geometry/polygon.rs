@@ -178,6 +178,13 @@ pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
     p1 + r * t
 }
 
+/// Pairs of edges of an open chain that cross (edge k from vertex k to k + 1), counted up to
+/// `cap`; runs of vertices within a billionth of the chain's size count as one.
+pub fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
+    let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+    chain_crossings(chain, tol, cap).map_or(cap + 1, |f| f.len())
+}
+
 /// Cuts small loops out of an open chain: where edge i crosses a later edge j and the loop
 /// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
 /// point. The end points never move and the vertex count stays. A chain with more than 64

@@ -2,15 +2,15 @@
 //!
 //! `auto` builds every candidate for a part — Perimeter with taut and with boundary paths,
 //! Projection in the variant of the paper's side test, and Midpoint — and keeps the one with the
-//! lowest [`score`]: the part's own outline is sampled at ten instants and each crossing counts
-//! one, while the largest share of the part's area that the outline leaves (a bite into the core
+//! lowest [`score`]: the part's moving stretch (what is drawn of it) is sampled at ten instants
+//! and each crossing counts one, while the largest share of the part's area that the outline leaves (a bite into the core
 //! or a bulge out of A ∪ B) and the largest step backwards of its growth count ten times their
 //! size. Ties go to the earlier candidate in that order, so the choice is deterministic.
 
 use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
-use crate::geometry::polygon::{crossings_up_to, signed_area};
+use crate::geometry::polygon::{open_crossings_up_to, signed_area};
 use crate::geometry::Point;
 use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -84,7 +84,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     (paths, choice)
 }
 
-/// A part's score: crossings of its outline at ten instants, plus ten times the largest share
+/// A part's score: crossings of its moving stretch at ten instants, plus ten times the largest share
 /// of its area that the outline leaves, plus ten times the largest step backwards of its
 /// growth. Lower is better; 0 is a simple outline that stays inside and grows monotonically.
 pub fn score(paths: &PartPaths, part: &Part) -> f64 {
@@ -129,8 +129,12 @@ pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
             PartKind::Grown => 1.0 - u,
         };
         let mut ring = paths.section_at(t);
+        // Crossings of the moving stretch itself, the part of the outline that is drawn. A
+        // front that dips into the core (or bulges out) shows in the areas below; counting
+        // crossings with C_in too would count every vertex that slides along C_in and cuts
+        // one of its corners, which at fine spacing is most of them.
+        cross += open_crossings_up_to(&ring, TANGLED + 1);
         ring.extend(&back);
-        cross += crossings_up_to(std::slice::from_ref(&ring), TANGLED + 1);
         if cross as f64 >= bound || cross > TANGLED {
             return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
         }
@@ -149,4 +153,53 @@ pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
         last = Some(left);
     }
     cross as f64 + 10.0 * worst_out + 10.0 * worst_back
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A lobe grown on a disc of radius 50, between angles ±0.3: C_in along the disc, C_out
+    /// out, along radius 60 and back in, `n` vertices on each arc (finely sampled, as at high
+    /// resolution).
+    fn lobe(n: usize) -> Part {
+        let arc = |r: f64, k: usize| -> Vec<Point> {
+            (0..=k)
+                .map(|i| {
+                    let a = -0.3 + 0.6 * i as f64 / k as f64;
+                    Point::new(r * a.cos(), r * a.sin())
+                })
+                .collect()
+        };
+        let c_in = arc(50.0, n);
+        let mut c_out = vec![c_in[0]];
+        let steps = n / 3;
+        for s in 1..steps {
+            c_out.push(c_in[0].lerp(arc(60.0, n)[0], s as f64 / steps as f64));
+        }
+        c_out.extend(arc(60.0, n));
+        for s in 1..steps {
+            c_out.push(arc(60.0, n)[n].lerp(c_in[n], s as f64 / steps as f64));
+        }
+        c_out.push(c_in[n]);
+        Part {
+            kind: PartKind::Grown,
+            c_out,
+            c_in,
+        }
+    }
+
+    #[test]
+    fn vertices_sliding_along_c_in_are_no_crossings() {
+        // Boundary paths slide vertices along C_in: each pair of neighbours that straddles a
+        // C_in vertex cuts its corner. The drawn outline stays simple, so the score must not
+        // count those as crossings of the part's outline.
+        for n in [100, 1000] {
+            let part = lobe(n);
+            let split = crate::distance::split_by_count(&part);
+            let paths = perimeter::perimeter(&part, split, PathShape::Boundary);
+            let s = score(&paths, &part);
+            assert!(s < 1.0, "{n} vertices per arc: score {s}");
+        }
+    }
 }
