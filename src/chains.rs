@@ -425,26 +425,23 @@ fn slit_part(core: &Ring, outer: &Ring, other_holes: &[Ring], kind: PartKind) ->
 /// each. Between the first two stretches of outline the part has outside the core (C_out), it
 /// is cut along the shortest path inside it from the nearest pair of their vertices: one side
 /// keeps the core stretch between them, the other the rest, cut again until one stretch is left.
+/// Where that path runs along the outline instead (down a thin band between two stretches, or
+/// round a stretch that bulges into the part) and leaves a side attached along as many
+/// stretches as before, the part is cut along the line midway between its first stretch and
+/// the others ([`midline_split`]).
 /// The cut belongs to the C_out of both sides: at t = 0 it is a slit of no width, and as the
 /// two sides sink into their own stretches of core, the part parts along it.
 fn cut_apart(ring: &Ring, core_edges: &HashSet<(Key, Key)>, pinches: &HashSet<Key>) -> Vec<Ring> {
     cut_apart_at(ring, core_edges, pinches, 0)
 }
 
-fn cut_apart_at(
-    ring: &Ring,
-    core_edges: &HashSet<(Key, Key)>,
-    pinches: &HashSet<Key>,
-    depth: usize,
-) -> Vec<Ring> {
+/// A part outline's stretches outside the core, as (first vertex, last vertex) walking
+/// forward: each starts where an edge leaves the core and ends where one joins it again.
+fn outside_stretches(ring: &Ring, core_edges: &HashSet<(Key, Key)>) -> Vec<(usize, usize)> {
     let n = ring.len();
-    if depth > 64 {
-        return vec![ring.clone()];
-    }
     let on_core = |i: usize| core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]));
-    // Outside stretches as (first vertex, last vertex), walking forward.
     let Some(start) = (0..n).find(|&i| on_core(i) && !on_core((i + 1) % n)) else {
-        return vec![ring.clone()];
+        return Vec::new();
     };
     let mut outs = Vec::new();
     let mut i = (start + 1) % n;
@@ -462,6 +459,21 @@ fn cut_apart_at(
             break;
         }
     }
+    outs
+}
+
+fn cut_apart_at(
+    ring: &Ring,
+    core_edges: &HashSet<(Key, Key)>,
+    pinches: &HashSet<Key>,
+    depth: usize,
+) -> Vec<Ring> {
+    let n = ring.len();
+    if depth > 64 {
+        return vec![ring.clone()];
+    }
+    let on_core = |i: usize| core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]));
+    let outs = outside_stretches(ring, core_edges);
     if outs.len() == 1 {
         // One outside stretch, but the core stretch passes a point where the core touches
         // itself: two stretches of the core that meet there. Cut from that point.
@@ -511,10 +523,114 @@ fn cut_apart_at(
             }
         }
     }
-    let Some((_, x, y)) = best else {
+    // The shortest cut between the first two outside stretches, unless it runs along the
+    // outline (round a core stretch that bulges into the part, or down a thin band between
+    // two stretches): then the line midway between the stretches.
+    // A cut must leave each side attached along fewer stretches than the whole.
+    let fewer = |(one, other): &(Ring, Ring)| {
+        let k = |r: &Ring| outside_stretches(r, core_edges).len();
+        (1..outs.len()).contains(&k(one)) && (1..outs.len()).contains(&k(other))
+    };
+    let sides = best
+        .and_then(|(_, x, y)| shortest_cut(ring, x, y))
+        .filter(fewer)
+        .or_else(|| midline_split(ring, &outs, &on_core).filter(fewer));
+    let Some((one, other)) = sides else {
         return vec![ring.clone()];
     };
-    split_along(ring, x, y, core_edges, pinches, depth)
+    let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
+    out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
+    out
+}
+
+/// Whether `one` and `other` are a true cut of `whole`: two simple rings, each with area of
+/// its own in the same sense, whose areas add up to the whole.
+fn is_cut(one: &Ring, other: &Ring, whole: &Ring) -> bool {
+    use crate::geometry::polygon::crossings_up_to;
+    let w = signed_area(whole);
+    let (a, b) = (signed_area(one) / w, signed_area(other) / w);
+    one.len() >= 3
+        && other.len() >= 3
+        && a > 1e-6
+        && b > 1e-6
+        && (a + b - 1.0).abs() < 1e-6
+        && crossings_up_to(&[one.clone(), other.clone()], 1) == 0
+}
+
+/// The two sides of a ring cut along the shortest path inside it between its vertices `x`
+/// and `y`; `None` when a side has no area (the path runs along the outline).
+fn shortest_cut(ring: &Ring, x: usize, y: usize) -> Option<(Ring, Ring)> {
+    let n = ring.len();
+    let cut = crate::geometry::geodesic::Triangulation::new(ring)
+        .and_then(|t| t.shortest_path(x, y))
+        .unwrap_or_else(|| vec![ring[x], ring[y]]);
+    let inner: Vec<Point> = cut[1..cut.len() - 1].to_vec();
+    // One side: x forward to y, back along the cut; the other: y forward to x, along the cut.
+    let mut one: Ring = (0..=(y + n - x) % n).map(|k| ring[(x + k) % n]).collect();
+    one.extend(inner.iter().rev());
+    let mut other: Ring = (0..=(x + n - y) % n).map(|k| ring[(y + k) % n]).collect();
+    other.extend(inner.iter());
+    is_cut(&one, &other, ring).then_some((one, other))
+}
+
+/// Splits a part attached along several stretches of core in two along the line where it is
+/// as far (inside it) from its first stretch as from all the others: the first stretch's side
+/// keeps that stretch, the other side the rest. `outs` are the outside stretches as (first,
+/// last vertex) in ring order; the first core stretch runs from the last one's end to the
+/// first one's start. The line runs from the first outside stretch to the last; `None` when it
+/// does not (the part is not a band between its stretches) or a side would have no area.
+fn midline_split(
+    ring: &Ring,
+    outs: &[(usize, usize)],
+    on_core: &dyn Fn(usize) -> bool,
+) -> Option<(Ring, Ring)> {
+    let n = ring.len();
+    let tri = crate::geometry::geodesic::Triangulation::new(ring)?;
+    let (s0, e0) = outs[0];
+    let (sl, el) = outs[outs.len() - 1];
+    let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
+    let touches = |v: usize| on_core(v) || on_core((v + n - 1) % n);
+    let (first, rest): (Vec<usize>, Vec<usize>) = (0..n)
+        .filter(|&v| touches(v))
+        .partition(|&v| within(v, el, s0));
+    if first.is_empty() || rest.is_empty() {
+        return None;
+    }
+    let (d1, d2) = (tri.distances_from(&first), tri.distances_from(&rest));
+    let f: Vec<f64> = d1.iter().zip(&d2).map(|(a, b)| a - b).collect();
+    // The line starts on the first outside stretch, at its first crossing from the first
+    // stretch's side.
+    let (a, b) = tri
+        .boundary_edges()
+        .filter(|&(a, b)| within(a, s0, e0) && within(b, s0, e0) && (f[a] > 0.0) != (f[b] > 0.0))
+        .min_by_key(|&(a, b)| ((a + n - s0) % n).min((b + n - s0) % n))?;
+    let (line, (u, v)) = tri.zero_line(&f, a, b)?;
+    if !(within(u, sl, el) && within(v, sl, el)) {
+        return None;
+    }
+    // The ring edges the line's ends lie on.
+    use kurbo::ParamCurveNearest;
+    let edge_at = |p: Point, s: usize, e: usize| {
+        (0..(e + n - s) % n).map(|k| (s + k) % n).min_by(|&x, &y| {
+            let d = |i: usize| {
+                kurbo::Line::new(ring[i], ring[(i + 1) % n])
+                    .nearest(p, 1e-9)
+                    .distance_sq
+            };
+            d(x).total_cmp(&d(y))
+        })
+    };
+    let i = edge_at(line[0], s0, e0)?;
+    let j = edge_at(line[line.len() - 1], sl, el)?;
+    let mut one: Ring = (0..=(i + n - (j + 1) % n) % n)
+        .map(|k| ring[(j + 1 + k) % n])
+        .collect();
+    one.extend(&line);
+    let mut other: Ring = (0..=(j + n - (i + 1) % n) % n)
+        .map(|k| ring[(i + 1 + k) % n])
+        .collect();
+    other.extend(line.iter().rev());
+    is_cut(&one, &other, ring).then_some((one, other))
 }
 
 /// Splits a ring along the shortest path inside it between its vertices `x` and `y`, and cuts
@@ -527,24 +643,9 @@ fn split_along(
     pinches: &HashSet<Key>,
     depth: usize,
 ) -> Vec<Ring> {
-    let n = ring.len();
-    let cut = crate::geometry::geodesic::Triangulation::new(ring)
-        .and_then(|t| t.shortest_path(x, y))
-        .unwrap_or_else(|| vec![ring[x], ring[y]]);
-    let inner: Vec<Point> = cut[1..cut.len() - 1].to_vec();
-    // One side: x forward to y, back along the cut; the other: y forward to x, along the cut.
-    let mut one: Ring = (0..=(y + n - x) % n).map(|k| ring[(x + k) % n]).collect();
-    one.extend(inner.iter().rev());
-    let mut other: Ring = (0..=(x + n - y) % n).map(|k| ring[(y + k) % n]).collect();
-    other.extend(inner.iter());
-    // Each side must be smaller, or the cut did not separate anything.
-    if one.len() >= n + inner.len()
-        || other.len() >= n + inner.len()
-        || one.len() < 3
-        || other.len() < 3
-    {
+    let Some((one, other)) = shortest_cut(ring, x, y) else {
         return vec![ring.clone()];
-    }
+    };
     let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
     out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
     out
@@ -692,6 +793,54 @@ mod tests {
         // The grown bar's C_out goes round its far end: (4,1) (7,1) (7,3) (4,3) in some direction.
         assert_eq!(grown.c_out.len(), 4);
         assert_eq!(grown.c_in.len(), 2);
+    }
+
+    /// A half annulus between radius 10 and 12 whose two arcs are core (C1 and C2) and whose
+    /// two ends are outside: a band between two stretches, as a crack between two pieces of
+    /// core is.
+    fn band() -> (Ring, HashSet<(Key, Key)>) {
+        let k = 40;
+        let arc = |r: f64, rev: bool| -> Vec<Point> {
+            (0..=k)
+                .map(|i| {
+                    let i = if rev { k - i } else { i };
+                    let a = std::f64::consts::PI * i as f64 / k as f64;
+                    Point::new(r * a.cos(), r * a.sin())
+                })
+                .collect()
+        };
+        let (inner, outer) = (arc(10.0, false), arc(12.0, true));
+        let mut core = HashSet::new();
+        for c in [&inner, &outer] {
+            for w in c.windows(2) {
+                core.insert(edge_key(w[0], w[1]));
+            }
+        }
+        let mut ring = inner;
+        ring.extend(outer);
+        (ring, core)
+    }
+
+    #[test]
+    fn a_band_between_two_stretches_is_cut_down_its_middle() {
+        let (ring, core) = band();
+        assert_eq!(outside_stretches(&ring, &core).len(), 2);
+        let pieces = cut_apart(&ring, &core, &HashSet::new());
+        assert_eq!(pieces.len(), 2, "{pieces:?}");
+        let total: f64 = pieces.iter().map(|p| signed_area(p)).sum();
+        assert!((total / signed_area(&ring) - 1.0).abs() < 1e-9);
+        for p in &pieces {
+            assert_eq!(outside_stretches(p, &core).len(), 1);
+            assert!(signed_area(p) / signed_area(&ring) > 0.3);
+            // The cut runs midway between the arcs (the shortest path from end to end
+            // would hug the inner arc and leave a sliver attached to both).
+            for q in p
+                .iter()
+                .filter(|q| (q.to_vec2().hypot() - 11.0).abs() < 0.9)
+            {
+                assert!((q.to_vec2().hypot() - 11.0).abs() < 0.2, "cut point {q:?}");
+            }
+        }
     }
 
     #[test]

@@ -239,6 +239,58 @@ impl Triangulation {
         Some(path)
     }
 
+    /// The boundary edges of the triangulation, as pairs of ring indices in the triangles'
+    /// (counter-clockwise) order. An edge may span ring vertices earcut dropped as collinear.
+    pub fn boundary_edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.tris.iter().zip(&self.nbr).flat_map(|(t, n)| {
+            (0..3)
+                .filter(move |&e| n[e] == NONE)
+                .map(move |e| (t[e], t[(e + 1) % 3]))
+        })
+    }
+
+    /// The zero line of `f` (given at every ring vertex, linear on each triangle), traced
+    /// from the boundary edge `(a, b)` across the triangles to the boundary edge where it
+    /// leaves. `f(a)` and `f(b)` must lie on either side of zero (zero counts as negative).
+    /// Returns the line's points, the first on `(a, b)`, the last on the exit edge, and that
+    /// edge in the triangles' order. Each point keeps at least 2 % of its edge from either
+    /// end, so no point of the line is a vertex of the polygon.
+    pub fn zero_line(&self, f: &[f64], a: usize, b: usize) -> Option<(Vec<Point>, (usize, usize))> {
+        let pos = |v: usize| f[v] > 0.0;
+        if pos(a) == pos(b) {
+            return None;
+        }
+        let at = |u: usize, v: usize| {
+            let s = (f[u] / (f[u] - f[v])).clamp(0.02, 0.98);
+            self.pts[u].lerp(self.pts[v], s)
+        };
+        let (mut t, mut e) = self.tris.iter().enumerate().find_map(|(ti, tri)| {
+            (0..3)
+                .find(|&e| self.nbr[ti][e] == NONE && tri[e] == a && tri[(e + 1) % 3] == b)
+                .map(|e| (ti, e))
+        })?;
+        let mut line = vec![at(a, b)];
+        for _ in 0..=self.tris.len() {
+            let tri = self.tris[t];
+            let out = (1..3).map(|k| (e + k) % 3).find(|&k| {
+                let (u, v) = (tri[k], tri[(k + 1) % 3]);
+                pos(u) != pos(v)
+            })?;
+            let (u, v) = (tri[out], tri[(out + 1) % 3]);
+            line.push(at(u, v));
+            let next = self.nbr[t][out];
+            if next == NONE {
+                return Some((line, (u, v)));
+            }
+            e = (0..3).find(|&k| {
+                let nt = self.tris[next];
+                nt[k] == v && nt[(k + 1) % 3] == u
+            })?;
+            t = next;
+        }
+        None
+    }
+
     /// Distances inside the polygon from vertex `src` to every vertex: an upper bound of the
     /// geodesic distance, exact where the straight line is visible (see [`Self::distances_from`]).
     pub fn distances(&self, src: usize) -> Vec<f64> {
