@@ -216,14 +216,28 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     // A part attached along several stretches is cut into parts attached along one each.
     let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
     for (kind, shape) in kept {
-        if shape.len() == 1 {
-            pieces.extend(
-                cut_apart(&shape[0], &core_edges, &pinches)
+        let on_core = |r: &Ring| core_edges.contains(&edge_key(r[0], r[1 % r.len()]));
+        let ring = if shape.len() == 1 {
+            Some(shape[0].clone())
+        } else if shape[1..].iter().all(on_core)
+            && (0..shape[0].len()).any(|i| {
+                core_edges.contains(&edge_key(shape[0][i], shape[0][(i + 1) % shape[0].len()]))
+            })
+        {
+            // A part around whole pieces of the core, and attached along its outline too: each
+            // such hole is joined to the outline by a slit, which makes it one more stretch of
+            // core to cut apart.
+            slit_open(&shape[0], &shape[1..])
+        } else {
+            None
+        };
+        match ring {
+            Some(r) => pieces.extend(
+                cut_apart(&r, &core_edges, &pinches)
                     .into_iter()
                     .map(|r| (kind, vec![r])),
-            );
-        } else {
-            pieces.push((kind, shape.clone()));
+            ),
+            None => pieces.push((kind, shape.clone())),
         }
     }
     let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
@@ -274,7 +288,12 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     for (k, ring) in core_rings.iter().enumerate() {
         if let Some(i) = whole(k) {
             let (kind, shape) = all[i];
-            let outer_is_ring = core_ring_edges(ring).contains(&edge_key(shape[0][0], shape[0][1]));
+            // The part's outline is this ring itself (not an outline that runs round it and
+            // touches itself where it joins it).
+            let edges = core_ring_edges(ring);
+            let o = &shape[0];
+            let outer_is_ring = o.len() == ring.len()
+                && (0..o.len()).all(|j| edges.contains(&edge_key(o[j], o[(j + 1) % o.len()])));
             used[i] += 1;
             if outer_is_ring {
                 // A part that fills a hole of the core: its outline is this whole ring, and its
@@ -496,7 +515,20 @@ fn cut_apart_at(
                     .total_cmp(&ring[b].distance_squared(ring[q]))
             })
             .unwrap_or(s0);
-        return split_along(ring, o, q, core_edges, pinches, depth);
+        // Each side must be attached along one stretch.
+        let single = |(one, other): &(Ring, Ring)| {
+            let k = |r: &Ring| outside_stretches(r, core_edges).len();
+            k(one) == 1 && k(other) == 1
+        };
+        let Some((one, other)) = shortest_cut(ring, o, q)
+            .filter(single)
+            .or_else(|| pinch_midline(ring, q, (s0, e0), &on_core, &single))
+        else {
+            return vec![ring.clone()];
+        };
+        let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
+        out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
+        return out;
     }
     if outs.len() < 2 {
         return vec![ring.clone()];
@@ -534,7 +566,7 @@ fn cut_apart_at(
     let sides = best
         .and_then(|(_, x, y)| shortest_cut(ring, x, y))
         .filter(fewer)
-        .or_else(|| midline_split(ring, &outs, &on_core).filter(fewer));
+        .or_else(|| midline_split(ring, &outs, &on_core, &fewer));
     let Some((one, other)) = sides else {
         return vec![ring.clone()];
     };
@@ -564,6 +596,16 @@ fn shortest_cut(ring: &Ring, x: usize, y: usize) -> Option<(Ring, Ring)> {
     let cut = crate::geometry::geodesic::Triangulation::new(ring)
         .and_then(|t| t.shortest_path(x, y))
         .unwrap_or_else(|| vec![ring[x], ring[y]]);
+    // A path that runs along an edge of the outline cuts nothing there.
+    let edges: HashSet<(Key, Key)> = (0..n)
+        .map(|i| edge_key(ring[i], ring[(i + 1) % n]))
+        .collect();
+    if cut
+        .windows(2)
+        .any(|w| edges.contains(&edge_key(w[0], w[1])))
+    {
+        return None;
+    }
     let inner: Vec<Point> = cut[1..cut.len() - 1].to_vec();
     // One side: x forward to y, back along the cut; the other: y forward to x, along the cut.
     let mut one: Ring = (0..=(y + n - x) % n).map(|k| ring[(x + k) % n]).collect();
@@ -583,35 +625,67 @@ fn midline_split(
     ring: &Ring,
     outs: &[(usize, usize)],
     on_core: &dyn Fn(usize) -> bool,
+    accept: &dyn Fn(&(Ring, Ring)) -> bool,
 ) -> Option<(Ring, Ring)> {
     let n = ring.len();
-    let tri = crate::geometry::geodesic::Triangulation::new(ring)?;
-    let (s0, e0) = outs[0];
-    let (sl, el) = outs[outs.len() - 1];
+    let (s0, _) = outs[0];
+    let (_, el) = outs[outs.len() - 1];
     let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
     let touches = |v: usize| on_core(v) || on_core((v + n - 1) % n);
     let (first, rest): (Vec<usize>, Vec<usize>) = (0..n)
         .filter(|&v| touches(v))
         .partition(|&v| within(v, el, s0));
+    zero_cut(ring, &first, &rest, s0, None, on_core, accept)
+}
+
+/// Cuts a part whose one stretch of core passes `q`, a point where the core touches itself,
+/// along the line midway between the stretch's two halves, from the outside stretch `(s0,
+/// e0)` to `q`.
+fn pinch_midline(
+    ring: &Ring,
+    q: usize,
+    (s0, e0): (usize, usize),
+    on_core: &dyn Fn(usize) -> bool,
+    accept: &dyn Fn(&(Ring, Ring)) -> bool,
+) -> Option<(Ring, Ring)> {
+    let n = ring.len();
+    let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
+    let first: Vec<usize> = (0..n).filter(|&v| v != q && within(v, e0, q)).collect();
+    let rest: Vec<usize> = (0..n).filter(|&v| v != q && within(v, q, s0)).collect();
+    zero_cut(ring, &first, &rest, s0, Some(q), on_core, accept)
+}
+
+/// The two sides of a ring cut along the zero line of the difference of the distances inside
+/// it from the vertices `first` and from `rest`: from where the outline outside the core
+/// passes from one side to the other (nearest the vertex `s0` first) to where the line leaves
+/// the ring, or to the vertex `end` when given (the line must end on one of its edges). The
+/// first sides `accept` takes, of the eight nearest starts.
+fn zero_cut(
+    ring: &Ring,
+    first: &[usize],
+    rest: &[usize],
+    s0: usize,
+    end: Option<usize>,
+    on_core: &dyn Fn(usize) -> bool,
+    accept: &dyn Fn(&(Ring, Ring)) -> bool,
+) -> Option<(Ring, Ring)> {
+    let n = ring.len();
     if first.is_empty() || rest.is_empty() {
         return None;
     }
-    let (d1, d2) = (tri.distances_from(&first), tri.distances_from(&rest));
+    let tri = crate::geometry::geodesic::Triangulation::new(ring)?;
+    let (d1, d2) = (tri.distances_from(first), tri.distances_from(rest));
     let f: Vec<f64> = d1.iter().zip(&d2).map(|(a, b)| a - b).collect();
-    // The line starts on the first outside stretch, at its first crossing from the first
-    // stretch's side.
-    let (a, b) = tri
-        .boundary_edges()
-        .filter(|&(a, b)| within(a, s0, e0) && within(b, s0, e0) && (f[a] > 0.0) != (f[b] > 0.0))
-        .min_by_key(|&(a, b)| ((a + n - s0) % n).min((b + n - s0) % n))?;
-    let (line, (u, v)) = tri.zero_line(&f, a, b)?;
-    if !(within(u, sl, el) && within(v, sl, el)) {
-        return None;
-    }
-    // The ring edges the line's ends lie on.
+    // The ring edge a boundary edge of the triangulation lies on where it passes `p`: the edge
+    // itself, or one of the collinear ring edges it spans.
     use kurbo::ParamCurveNearest;
-    let edge_at = |p: Point, s: usize, e: usize| {
-        (0..(e + n - s) % n).map(|k| (s + k) % n).min_by(|&x, &y| {
+    let edge_at = |(u, v): (usize, usize), p: Point| {
+        let (s, len) = if (v + n - u) % n <= (u + n - v) % n {
+            (u, (v + n - u) % n)
+        } else {
+            (v, (u + n - v) % n)
+        };
+        (0..len.max(1)).map(|k| (s + k) % n).min_by(|&x, &y| {
             let d = |i: usize| {
                 kurbo::Line::new(ring[i], ring[(i + 1) % n])
                     .nearest(p, 1e-9)
@@ -620,35 +694,88 @@ fn midline_split(
             d(x).total_cmp(&d(y))
         })
     };
-    let i = edge_at(line[0], s0, e0)?;
-    let j = edge_at(line[line.len() - 1], sl, el)?;
-    let mut one: Ring = (0..=(i + n - (j + 1) % n) % n)
-        .map(|k| ring[(j + 1 + k) % n])
+    let mut starts: Vec<(usize, usize)> = tri
+        .boundary_edges()
+        .filter(|&(a, b)| (f[a] > 0.0) != (f[b] > 0.0))
+        .filter(|&(a, b)| edge_at((a, b), ring[a].midpoint(ring[b])).is_some_and(|e| !on_core(e)))
         .collect();
-    one.extend(&line);
-    let mut other: Ring = (0..=(j + n - (i + 1) % n) % n)
-        .map(|k| ring[(i + 1 + k) % n])
-        .collect();
-    other.extend(line.iter().rev());
-    is_cut(&one, &other, ring).then_some((one, other))
+    starts.sort_by_key(|&(a, b)| ((a + n - s0) % n).min((b + n - s0) % n));
+    for &(a, b) in starts.iter().take(8) {
+        let Some((mut line, last)) = tri.zero_line(&f, a, b) else {
+            continue;
+        };
+        let Some(i) = edge_at((a, b), line[0]) else {
+            continue;
+        };
+        // The line from edge i to edge j; with an end vertex q, from edge i to q.
+        let (from, to) = match end {
+            Some(q) => {
+                // The line ends next to q, or next to another pass of the outline through it.
+                let at_q = |v: usize| key(ring[v]) == key(ring[q]);
+                let Some(v) = [last.0, last.1].into_iter().find(|&v| at_q(v)) else {
+                    continue;
+                };
+                line.pop();
+                (v, v)
+            }
+            None => match edge_at(last, line[line.len() - 1]) {
+                Some(j) if j != i => ((j + 1) % n, j),
+                _ => continue,
+            },
+        };
+        let mut one: Ring = (0..=(i + n - from) % n)
+            .map(|k| ring[(from + k) % n])
+            .collect();
+        one.extend(&line);
+        let mut other: Ring = (0..=(to + n - (i + 1) % n) % n)
+            .map(|k| ring[(i + 1 + k) % n])
+            .collect();
+        other.extend(line.iter().rev());
+        let sides = (one, other);
+        if is_cut(&sides.0, &sides.1, ring) && accept(&sides) {
+            return Some(sides);
+        }
+    }
+    None
 }
 
-/// Splits a ring along the shortest path inside it between its vertices `x` and `y`, and cuts
-/// the two sides further.
-fn split_along(
-    ring: &Ring,
-    x: usize,
-    y: usize,
-    core_edges: &HashSet<(Key, Key)>,
-    pinches: &HashSet<Key>,
-    depth: usize,
-) -> Vec<Ring> {
-    let Some((one, other)) = shortest_cut(ring, x, y) else {
-        return vec![ring.clone()];
-    };
-    let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
-    out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
-    out
+/// Joins each hole to a closed outline by a slit: the shortest segment between a vertex of
+/// the hole and a vertex of the outline that crosses no edge of either, or of the other holes
+/// (of the eight shortest candidates). The outline runs out along the slit, round the hole
+/// against the outline's sense, and back. `None` when a hole has no such slit.
+fn slit_open(outline: &Ring, holes: &[Ring]) -> Option<Ring> {
+    use crate::geometry::polygon::segments_cross;
+    let mut ring = outline.clone();
+    for (k, hole) in holes.iter().enumerate() {
+        let mut h = hole.clone();
+        if signed_area(&h) * signed_area(outline) > 0.0 {
+            h.reverse();
+        }
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
+        for (i, p) in ring.iter().enumerate() {
+            for (j, q) in h.iter().enumerate() {
+                pairs.push((p.distance_squared(*q), i, j));
+            }
+        }
+        let take = pairs.len().min(8);
+        if take == 0 {
+            return None;
+        }
+        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
+        pairs.truncate(take);
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let clear = |a: Point, b: Point| {
+            std::iter::once(&ring)
+                .chain(holes[k..].iter())
+                .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
+        };
+        let &(_, i, j) = pairs.iter().find(|&&(_, i, j)| clear(ring[i], h[j]))?;
+        let mut out = ring[..=i].to_vec();
+        out.extend((0..=h.len()).map(|m| h[(j + m) % h.len()]));
+        out.extend_from_slice(&ring[i..]);
+        ring = out;
+    }
+    Some(ring)
 }
 
 /// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.

@@ -101,6 +101,9 @@ fn other_pairs_morph_exactly_or_fail_with_a_message() {
                 );
             }
             Err(e) => {
+                // Every pair but the bad inputs morphs: several stretches, pinches and parts
+                // round pieces of the core included.
+                assert_eq!(pair.category, "bad-input", "{}: {e}", pair.name());
                 // The command line names the files; tests/cli.rs checks that.
                 let msg = e.to_string();
                 assert!(
