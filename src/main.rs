@@ -63,6 +63,16 @@ struct Args {
     /// the shapes overlap. Without it, shapes that do not overlap are put centroid on centroid.
     #[arg(long, value_name = "DX,DY", value_parser = parse_offset, allow_hyphen_values = true)]
     offset: Option<(f64, f64)>,
+    /// Which part of the overlap stays put: all (every component), N (the N-th largest
+    /// component) or X,Y (the component containing that point, in the source's user units).
+    /// The other components then move with the parts around them.
+    #[arg(
+        long,
+        value_name = "all|N|X,Y",
+        default_value = "all",
+        allow_hyphen_values = true
+    )]
+    core: svgmorph::overlap::CoreChoice,
     /// How shapes pair up: union (each document one region), order (the i-th shape into the
     /// i-th) or id (by element id); unmatched shapes grow from or shrink to a point.
     #[arg(long, value_enum, default_value = "union")]
@@ -160,6 +170,7 @@ fn run(args: &Args) -> Result<(), Error> {
         shape: args.paths,
         strict: args.strict,
         offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
+        core: args.core,
     };
     let mut morphs: Vec<(Morph, (input::Paint, input::Paint))> = Vec::new();
     for (ra, rb, fills) in pairs(&a, &b, args.pair) {

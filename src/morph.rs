@@ -9,7 +9,7 @@ use crate::geometry::resample::{resample_chain, resample_chain_to};
 use crate::geometry::Point;
 use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
-use crate::overlap::{overlap, Overlap};
+use crate::overlap::{overlap_with_core, CoreChoice, Overlap};
 use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 use kurbo::Vec2;
@@ -38,6 +38,8 @@ pub struct Options {
     /// how the two shapes overlap; by default they are used where they are drawn, and shapes
     /// that do not overlap are put centroid on centroid.
     pub offset: Option<Vec2>,
+    /// Which components of the overlap are the core; by default all of them.
+    pub core: CoreChoice,
 }
 
 impl Default for Options {
@@ -48,6 +50,7 @@ impl Default for Options {
             shape: PathShape::Auto,
             strict: false,
             offset: None,
+            core: CoreChoice::All,
         }
     }
 }
@@ -109,7 +112,8 @@ impl Morph {
         // Where the shapes do not overlap, the destination is moved onto the source for the
         // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
         let mut offset = options.offset.unwrap_or(Vec2::ZERO);
-        let mut ov = overlap(a, &translated(b, offset));
+        let overlap = |b: &Region| overlap_with_core(a, b, options.core).map_err(Error::Usage);
+        let mut ov = overlap(&translated(b, offset))?;
         if ov.core.is_empty()
             && !a.is_empty()
             && !b.is_empty()
@@ -117,7 +121,7 @@ impl Morph {
             && !options.strict
         {
             offset = centroid(a) - centroid(b);
-            ov = overlap(a, &translated(b, offset));
+            ov = overlap(&translated(b, offset))?;
         }
         let spacing = spacing(a, b, options.density)?;
         // Slivers are as thin as flattening error: a few times its tolerance, at most a quarter

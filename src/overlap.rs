@@ -4,12 +4,15 @@
 //! points kept, so a vertex shared by the core and a part is the same `f64` pair in both.
 
 use crate::geometry::polygon::region_area;
+use crate::geometry::Point;
 use crate::geometry::{region_from_xy, region_to_xy, Region};
 use i_overlay::core::extract::BooleanExtractionBuffer;
 use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay::ShapeType;
 use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
+use i_overlay::i_float::adapter::FloatPointAdapter;
 
 /// The overlap of two regions and what lies outside it.
 #[derive(Clone, Debug)]
@@ -30,29 +33,166 @@ fn options() -> OverlayOptions<f64, i64> {
     o
 }
 
+/// Which components of A ∩ B are the core that never moves.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum CoreChoice {
+    /// Every component: no overlap moves.
+    #[default]
+    All,
+    /// The component of this size rank, 1 the largest (by area).
+    Rank(usize),
+    /// The component that contains this point.
+    At(Point),
+}
+
+impl std::str::FromStr for CoreChoice {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "all" {
+            return Ok(CoreChoice::All);
+        }
+        if let Some((x, y)) = s.split_once(',') {
+            let num = |v: &str| v.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+            return match (num(x), num(y)) {
+                (Some(x), Some(y)) => Ok(CoreChoice::At(Point::new(x, y))),
+                _ => Err(format!("'{s}' is not a point X,Y")),
+            };
+        }
+        match s.parse::<usize>() {
+            Ok(n) if n >= 1 => Ok(CoreChoice::Rank(n)),
+            _ => Err(format!(
+                "'{s}' is not a core choice (all, a size rank N from 1, or a point X,Y)"
+            )),
+        }
+    }
+}
+
 /// Computes core, absorbed and grown parts of `a` morphing into `b`.
 pub fn overlap(a: &Region, b: &Region) -> Overlap {
+    overlap_with_core(a, b, CoreChoice::All).expect("every overlap has all its components")
+}
+
+/// Like [`overlap`], with the core chosen among the components of A ∩ B: the parts are then
+/// A − K and B − K for the chosen component K, so the other components of the overlap belong
+/// to parts on both sides. They come from overlays that share the first one's integer grid,
+/// so K's vertices are the same `f64` pairs in the core and in the parts. An error names a
+/// choice that picks no component.
+pub fn overlap_with_core(a: &Region, b: &Region, choice: CoreChoice) -> Result<Overlap, String> {
     let (a, b) = (region_to_xy(a), region_to_xy(b));
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
-        &a,
-        &b,
-        options(),
-        Solver::default(),
-    );
+    let empty = Overlap {
+        core: Vec::new(),
+        absorbed: Vec::new(),
+        grown: Vec::new(),
+    };
+    let points = a.iter().chain(b.iter()).flatten().flatten();
+    if points.clone().next().is_none() {
+        return Ok(empty);
+    }
+    let adapter = FloatPointAdapter::<[f64; 2], i64>::with_iter_conservative(points.clone());
+    let overlay = |subj: &Vec<Vec<Vec<[f64; 2]>>>, clip: &Vec<Vec<Vec<[f64; 2]>>>| {
+        let n = subj.iter().chain(clip).flatten().map(Vec::len).sum();
+        FloatOverlay::new_custom(adapter.clone(), options(), Solver::default(), n)
+            .unsafe_add_source(subj, ShapeType::Subject)
+            .unsafe_add_source(clip, ShapeType::Clip)
+    };
+    let mut ov = overlay(&a, &b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
-        return Overlap {
-            core: Vec::new(),
-            absorbed: Vec::new(),
-            grown: Vec::new(),
-        };
+        return Ok(empty);
     };
     let mut buf = BooleanExtractionBuffer::default();
+    let core = graph.extract_shapes(OverlayRule::Intersect, &mut buf);
     let mut get = |rule| region_from_xy(graph.extract_shapes(rule, &mut buf));
-    Overlap {
-        core: get(OverlayRule::Intersect),
+    let all = Overlap {
+        core: region_from_xy(core.clone()),
         absorbed: get(OverlayRule::Difference),
         grown: get(OverlayRule::InverseDifference),
+    };
+    let k = match choice {
+        CoreChoice::All => return Ok(all),
+        CoreChoice::Rank(n) => {
+            let mut order: Vec<usize> = (0..all.core.len()).collect();
+            let area = |i: usize| region_area(&vec![all.core[i].clone()]);
+            order.sort_by(|&x, &y| area(y).total_cmp(&area(x)));
+            *order.get(n - 1).ok_or_else(|| {
+                format!(
+                    "--core {n}: the overlap has {} component{}",
+                    all.core.len(),
+                    if all.core.len() == 1 { "" } else { "s" }
+                )
+            })?
+        }
+        CoreChoice::At(p) => all
+            .core
+            .iter()
+            .position(|shape| contains(shape, p))
+            .ok_or_else(|| {
+                format!(
+                    "--core {},{}: no component of the overlap contains that point",
+                    p.x, p.y
+                )
+            })?,
+    };
+    if all.core.len() == 1 {
+        return Ok(all);
     }
+    let chosen = vec![core[k].clone()];
+    let minus = |subj: &Vec<Vec<Vec<[f64; 2]>>>| {
+        let mut ov = overlay(subj, &chosen);
+        let mut region = region_from_xy(ov.overlay(OverlayRule::Difference, FillRule::NonZero));
+        // Where an edge of K runs along the subject's own outline, the difference keeps it as
+        // a spike of no width (collinear points are preserved): the part does not border K
+        // there.
+        for ring in region.iter_mut().flatten() {
+            remove_spikes(ring);
+        }
+        region.retain(|shape| shape.first().is_some_and(|r| r.len() >= 3));
+        region
+    };
+    let (absorbed, grown) = (minus(&a), minus(&b));
+    Ok(Overlap {
+        core: vec![all.core[k].clone()],
+        absorbed,
+        grown,
+    })
+}
+
+/// Removes the vertices where a ring turns straight back along itself (a spike of no width),
+/// until none is left.
+fn remove_spikes(ring: &mut crate::geometry::Ring) {
+    use crate::geometry::polygon::cross;
+    loop {
+        let n = ring.len();
+        if n < 3 {
+            return;
+        }
+        let back = (0..n).find(|&i| {
+            let (a, b, c) = (ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
+            let (u, v) = (b - a, c - b);
+            b == c || (cross(a, b, c).abs() <= 1e-12 * u.hypot2().max(v.hypot2()) && u.dot(v) < 0.0)
+        });
+        match back {
+            Some(i) => {
+                ring.remove(i);
+            }
+            None => return,
+        }
+    }
+}
+
+/// Whether `p` lies inside a shape (its outer ring, not in a hole), by the even-odd count
+/// over all its rings.
+fn contains(shape: &[crate::geometry::Ring], p: Point) -> bool {
+    let mut inside = false;
+    for ring in shape {
+        let n = ring.len();
+        for i in 0..n {
+            let (u, v) = (ring[i], ring[(i + 1) % n]);
+            if (u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) / (v.y - u.y) * (v.x - u.x) {
+                inside = !inside;
+            }
+        }
+    }
+    inside
 }
 
 /// Applies one boolean operation to two regions (used by the quality measures).
@@ -90,7 +230,6 @@ pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Point;
 
     use crate::geometry::rectangle as rect;
 
@@ -125,6 +264,67 @@ mod tests {
             assert!((boolean_area(&a, &b, rule) - area).abs() < 1e-9, "{rule:?}");
         }
         assert!((both[0] - 12.0).abs() < 1e-9 && (both[1] - 4.0).abs() < 1e-9);
+    }
+
+    /// A disc and two bars that cross it: the overlap has two components, the left one larger.
+    fn disc_and_bars() -> (Region, Region) {
+        let disc: Region = vec![vec![(0..64)
+            .map(|i| {
+                let a = i as f64 / 64.0 * std::f64::consts::TAU;
+                Point::new(10.0 * a.cos(), 10.0 * a.sin())
+            })
+            .collect()]];
+        let mut bars = rect(-12.0, -3.0, -4.0, 30.0);
+        bars.extend(rect(5.0, -3.0, 12.0, 30.0));
+        (disc, bars)
+    }
+
+    #[test]
+    fn a_chosen_core_component_shares_its_vertices_with_the_parts() {
+        let (a, b) = disc_and_bars();
+        let all = overlap(&a, &b);
+        assert_eq!(all.core.len(), 2);
+        let area = |s: &Vec<crate::geometry::Ring>| region_area(&vec![s.clone()]);
+        let largest = area(&all.core[0]).max(area(&all.core[1]));
+        let one = overlap_with_core(&a, &b, CoreChoice::Rank(1)).unwrap();
+        assert_eq!(one.core.len(), 1);
+        assert!((region_area(&one.core) - largest).abs() < 1e-9);
+        // The parts are A − K and B − K: the other component belongs to both.
+        assert!((region_area(&one.absorbed) - (region_area(&a) - largest)).abs() < 1e-6);
+        assert!((region_area(&one.grown) - (region_area(&b) - largest)).abs() < 1e-6);
+        // Every vertex of K is a vertex of a part, bit for bit, and no part has a spike.
+        let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
+        let parts: std::collections::HashSet<_> = one
+            .absorbed
+            .iter()
+            .chain(&one.grown)
+            .flatten()
+            .flatten()
+            .map(bits)
+            .collect();
+        assert!(one.core[0][0].iter().all(|p| parts.contains(&bits(p))));
+        for ring in one.absorbed.iter().chain(&one.grown).flatten() {
+            let mut r = ring.clone();
+            remove_spikes(&mut r);
+            assert_eq!(&r, ring);
+        }
+        // The smaller component, chosen by rank or by a point in it.
+        let two = overlap_with_core(&a, &b, CoreChoice::Rank(2)).unwrap();
+        let at = overlap_with_core(&a, &b, CoreChoice::At(Point::new(7.0, 0.0))).unwrap();
+        assert!(region_area(&two.core) < largest);
+        assert_eq!(two.core, at.core);
+        assert!(overlap_with_core(&a, &b, CoreChoice::Rank(3)).is_err());
+        assert!(overlap_with_core(&a, &b, CoreChoice::At(Point::new(0.0, 0.0))).is_err());
+    }
+
+    #[test]
+    fn core_choices_parse() {
+        assert_eq!("all".parse(), Ok(CoreChoice::All));
+        assert_eq!("2".parse(), Ok(CoreChoice::Rank(2)));
+        assert_eq!("-1.5, 3".parse(), Ok(CoreChoice::At(Point::new(-1.5, 3.0))));
+        assert!("0".parse::<CoreChoice>().is_err());
+        assert!("x,1".parse::<CoreChoice>().is_err());
+        assert!("largest".parse::<CoreChoice>().is_err());
     }
 
     #[test]

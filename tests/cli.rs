@@ -153,6 +153,27 @@ fn shapes_apart_morph_after_moving_one_onto_the_other() {
 }
 
 #[test]
+fn a_chosen_core_component_stays_put_and_a_bad_choice_fails_cleanly() {
+    // disc-a and arch overlap in two lenses; the left one is the larger.
+    let (a, b) = (corpus("synthetic/disc-a.svg"), corpus("synthetic/arch.svg"));
+    let all = succeeds(&[&a, &b, "-o", "-"]).stdout;
+    let first = succeeds(&[&a, &b, "-o", "-", "--core", "1"]).stdout;
+    let second = succeeds(&[&a, &b, "-o", "-", "--core", "2"]).stdout;
+    let at = succeeds(&[&a, &b, "-o", "-", "--core", "40,100"]).stdout;
+    assert_ne!(all, first);
+    assert_ne!(first, second);
+    assert_eq!(first, at, "the point 40,100 lies in the larger lens");
+    fails_cleanly_with(&["--core", "3"], &a, &b, 2, &["--core 3", "2 components"]);
+    fails_cleanly_with(
+        &["--core", "0,0"],
+        &a,
+        &b,
+        2,
+        &["--core 0,0", "no component"],
+    );
+}
+
+#[test]
 fn contained_shapes_are_reported_when_strict() {
     fails_cleanly_with(
         &["--strict"],
