@@ -5,7 +5,10 @@ use crate::chains::{self, Border, Layout, Outline};
 use crate::distance::{self, Split};
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{chain_length, ring_length};
-use crate::geometry::resample::{resample_chain, resample_chain_to};
+use crate::geometry::resample::{
+    crowded_vertices, resample_chain_pinned as resample_chain,
+    resample_chain_to_pinned as resample_chain_to, Pins,
+};
 use crate::geometry::Point;
 use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
@@ -135,11 +138,12 @@ impl Morph {
             ));
         }
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
-        resample(&mut layout, spacing);
+        let pins = crowded(&layout, spacing);
+        resample(&mut layout, spacing, &pins);
         let splits: Vec<Split> = layout
             .parts
             .iter_mut()
-            .map(|p| resample_part(p, spacing))
+            .map(|p| resample_part(p, spacing, &pins))
             .collect();
         // Parts are independent: both cores build them.
         let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
@@ -278,11 +282,11 @@ const MAX_EQUALIZED_RATIO: f64 = 3.0;
 /// The split is found on a provisional resampling and moved to the nearest flattened vertex.
 /// Parts whose split leaves a side empty, or whose chains differ in length by more than
 /// [`MAX_EQUALIZED_RATIO`] on a side, keep plain spacing and the paper's rules.
-fn resample_part(part: &mut Part, spacing: f64) -> Split {
+fn resample_part(part: &mut Part, spacing: f64, pins: &Pins) -> Split {
     let provisional = Part {
         kind: part.kind,
-        c_out: resample_chain(&part.c_out, spacing),
-        c_in: resample_chain(&part.c_in, spacing),
+        c_out: resample_chain(&part.c_out, spacing, pins),
+        c_in: resample_chain(&part.c_in, spacing, pins),
     };
     let split = distance::split_by_geodesic(&provisional);
     let (mo, mi) = (provisional.c_out.len() - 1, provisional.c_in.len() - 1);
@@ -313,9 +317,9 @@ fn resample_part(part: &mut Part, spacing: f64) -> Split {
     let (n0, n1) = (o0.max(i0), o1.max(i1));
     // Corners can take more pieces than asked: the split is wherever the first side ends.
     let join = |chain: &[Point], at: usize| {
-        let mut a = resample_chain_to(&chain[..=at], n0);
+        let mut a = resample_chain_to(&chain[..=at], n0, pins);
         let first = a.len() - 1;
-        let b = resample_chain_to(&chain[at..], n1);
+        let b = resample_chain_to(&chain[at..], n1, pins);
         a.extend(&b[1..]);
         (a, first)
     };
@@ -326,18 +330,40 @@ fn resample_part(part: &mut Part, spacing: f64) -> Split {
     Split { out, inner }
 }
 
-fn resample(layout: &mut Layout, spacing: f64) {
+/// The flattened vertices resampling keeps: those within half a spacing of another chain of
+/// the layout (see [`crowded_vertices`]), so that outlines running closer than the spacing
+/// (cracks, the two sides of a cut) keep the overlay's own simple polylines there.
+fn crowded(layout: &Layout, spacing: f64) -> Pins {
+    let mut chains: Vec<(&[Point], bool)> = Vec::new();
+    for outline in &layout.rings {
+        if let Outline::Core(runs) = outline {
+            for run in runs.iter().filter(|r| r.border == Border::Shared) {
+                chains.push((&run.chain, false));
+            }
+        }
+    }
+    for part in &layout.parts {
+        chains.push((&part.c_out, false));
+        chains.push((&part.c_in, false));
+    }
+    for island in &layout.islands {
+        chains.push((&island.ring, true));
+    }
+    crowded_vertices(&chains, 0.5 * spacing)
+}
+
+fn resample(layout: &mut Layout, spacing: f64, pins: &Pins) {
     for outline in layout.rings.iter_mut() {
         if let Outline::Core(runs) = outline {
             for run in runs.iter_mut().filter(|r| r.border == Border::Shared) {
-                run.chain = resample_chain(&run.chain, spacing);
+                run.chain = resample_chain(&run.chain, spacing, pins);
             }
         }
     }
     for island in layout.islands.iter_mut() {
         let mut chain = island.ring.clone();
         chain.push(island.ring[0]);
-        let mut r = resample_chain(&chain, spacing);
+        let mut r = resample_chain(&chain, spacing, pins);
         r.pop();
         if r.len() >= 3 {
             island.ring = r;

@@ -2,6 +2,7 @@
 
 use super::polygon::{chain_length, turn_angle};
 use super::Point;
+use std::collections::{HashMap, HashSet};
 
 /// A turn sharper than this (radians) is a corner that resampling keeps.
 pub const CORNER_ANGLE: f64 = 0.35;
@@ -12,6 +13,24 @@ pub const CORNER_ANGLE: f64 = 0.35;
 /// between two kept points the chain is cut into pieces of equal arc length, as many as
 /// `round(length / spacing)` (at least one). The result starts and ends with the chain's ends.
 pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
+    resample_chain_pinned(chain, spacing, &Pins::new())
+}
+
+/// Points resampling keeps exactly, as their coordinates' bits (see [`crowded_vertices`]).
+pub type Pins = HashSet<(u64, u64)>;
+
+fn bits(p: Point) -> (u64, u64) {
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}
+
+/// Whether resampling keeps the chain's vertex `i` (not an end): a corner, or pinned.
+fn kept(chain: &[Point], i: usize, pins: &Pins) -> bool {
+    turn_angle(chain[i - 1], chain[i], chain[i + 1]) > CORNER_ANGLE
+        || (!pins.is_empty() && pins.contains(&bits(chain[i])))
+}
+
+/// [`resample_chain`] that also keeps every vertex in `pins` exactly.
+pub fn resample_chain_pinned(chain: &[Point], spacing: f64, pins: &Pins) -> Vec<Point> {
     if chain.len() < 2 {
         return chain.to_vec();
     }
@@ -19,7 +38,7 @@ pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
     let mut start = 0;
     for i in 1..chain.len() {
         let last = i == chain.len() - 1;
-        if last || turn_angle(chain[i - 1], chain[i], chain[i + 1]) > CORNER_ANGLE {
+        if last || kept(chain, i, pins) {
             resample_run(&chain[start..=i], spacing, &mut out);
             start = i;
         }
@@ -31,12 +50,18 @@ pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
 /// the pieces are shared among the runs in proportion to their lengths (largest remainders), and
 /// each run is cut evenly. End points and corners are kept exactly.
 pub fn resample_chain_to(chain: &[Point], pieces: usize) -> Vec<Point> {
+    resample_chain_to_pinned(chain, pieces, &Pins::new())
+}
+
+/// [`resample_chain_to`] that also keeps every vertex in `pins` exactly (each stretch between
+/// kept points gets at least one piece, so the count can exceed `pieces`).
+pub fn resample_chain_to_pinned(chain: &[Point], pieces: usize, pins: &Pins) -> Vec<Point> {
     if chain.len() < 2 {
         return chain.to_vec();
     }
     let mut cuts = vec![0];
     for i in 1..chain.len() - 1 {
-        if turn_angle(chain[i - 1], chain[i], chain[i + 1]) > CORNER_ANGLE {
+        if kept(chain, i, pins) {
             cuts.push(i);
         }
     }
@@ -94,6 +119,81 @@ fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
         out.push(run[seg].lerp(run[seg + 1], f));
     }
     out.push(run[run.len() - 1]);
+}
+
+/// The vertices of the chains that lie within `dist` of another chain, or of a stretch of
+/// their own chain more than `3 · dist` away along it: where two outlines run that close
+/// (a crack narrower than the spacing, or the two sides of a cut), resampling each on its own
+/// would let their chords cross, so their vertices are kept. Chains are (points, closed).
+/// The vertex's own edges do not count; another chain through the same point does (the two
+/// sides of a cut share their vertices). Cost: a grid of `dist`-sized
+/// cells, about linear in the number of vertices.
+pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
+    let mut pins = Pins::new();
+    if dist.is_nan() || dist <= 0.0 {
+        return pins;
+    }
+    let cell = |p: Point| ((p.x / dist).floor() as i64, (p.y / dist).floor() as i64);
+    // Every edge in each cell its bounding box covers: (chain, edge index).
+    let mut grid: HashMap<(i64, i64), Vec<(usize, usize)>> = HashMap::new();
+    let cums: Vec<Vec<f64>> = chains.iter().map(|(c, _)| cumulative_lengths(c)).collect();
+    let edges = |c: &[Point], closed: bool| {
+        if closed {
+            c.len()
+        } else {
+            c.len().saturating_sub(1)
+        }
+    };
+    for (ci, &(c, closed)) in chains.iter().enumerate() {
+        for e in 0..edges(c, closed) {
+            let (a, b) = (cell(c[e]), cell(c[(e + 1) % c.len()]));
+            if (a.0 - b.0).abs() > 64 || (a.1 - b.1).abs() > 64 {
+                // A long edge: listed in the cells of its ends only (long edges lie apart
+                // from everything but their ends' neighbourhoods at icon densities).
+                grid.entry(a).or_default().push((ci, e));
+                grid.entry(b).or_default().push((ci, e));
+                continue;
+            }
+            for x in a.0.min(b.0)..=a.0.max(b.0) {
+                for y in a.1.min(b.1)..=a.1.max(b.1) {
+                    grid.entry((x, y)).or_default().push((ci, e));
+                }
+            }
+        }
+    }
+    use kurbo::ParamCurveNearest;
+    for (ci, &(c, closed)) in chains.iter().enumerate() {
+        let total = cums[ci].last().copied().unwrap_or(0.0);
+        for (i, &p) in c.iter().enumerate() {
+            let (cx, cy) = cell(p);
+            let near = (cx - 1..=cx + 1)
+                .flat_map(|x| (cy - 1..=cy + 1).map(move |y| (x, y)))
+                .filter_map(|k| grid.get(&k))
+                .flatten()
+                .any(|&(cj, e)| {
+                    let d = chains[cj].0;
+                    let (a, b) = (d[e], d[(e + 1) % d.len()]);
+                    if cj == ci {
+                        if e == i || (e + 1) % c.len() == i {
+                            return false;
+                        }
+                        let mut along = (cums[ci][e] - cums[ci][i]).abs();
+                        along = along.min((cums[ci][(e + 1) % c.len()] - cums[ci][i]).abs());
+                        if closed {
+                            along = along.min(total - along);
+                        }
+                        if along < 3.0 * dist {
+                            return false;
+                        }
+                    }
+                    kurbo::Line::new(a, b).nearest(p, 1e-12).distance_sq < dist * dist
+                });
+            if near {
+                pins.insert(bits(p));
+            }
+        }
+    }
+    pins
 }
 
 /// Cumulative arc length at each vertex of a chain (first entry 0).
@@ -177,6 +277,53 @@ mod tests {
         // Three quarters of the pieces go to the leg three times as long.
         let r = resample_chain_to(&chain, 8);
         assert_eq!(r.iter().filter(|p| p.y == 0.0).count(), 7);
+    }
+
+    fn arc(r: f64, from: f64, n: usize) -> Vec<Point> {
+        (0..=n)
+            .map(|i| {
+                let a = from + i as f64 / n as f64;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    fn crossings(p: &[Point], q: &[Point]) -> usize {
+        use crate::geometry::polygon::segments_cross;
+        p.windows(2)
+            .map(|a| {
+                q.windows(2)
+                    .filter(|b| segments_cross(a[0], a[1], b[0], b[1]))
+                    .count()
+            })
+            .sum()
+    }
+
+    #[test]
+    fn chains_closer_than_the_spacing_keep_their_vertices_and_do_not_cross() {
+        // Two arcs 0.02 apart, flattened differently and staggered: resampled 5 apart on their
+        // own, the outer one's chords (sagitta 0.06) cut through the inner one.
+        let (inner, outer) = (arc(50.0, 0.05, 200), arc(50.02, 0.0, 173));
+        let far = arc(80.0, 0.0, 100);
+        assert!(crossings(&resample_chain(&inner, 5.0), &resample_chain(&outer, 5.0)) > 0);
+        let chains = [(&inner[..], false), (&outer[..], false), (&far[..], false)];
+        let pins = crowded_vertices(&chains, 2.5);
+        // Where both arcs run (angles 0.05 to 1), every vertex is kept.
+        let both = |p: &&Point| (0.05..=1.0).contains(&p.y.atan2(p.x));
+        assert!(inner
+            .iter()
+            .chain(&outer)
+            .filter(both)
+            .all(|p| pins.contains(&bits(*p))));
+        assert!(far.iter().all(|p| !pins.contains(&bits(*p))));
+        let (a, b) = (
+            resample_chain_pinned(&inner, 5.0, &pins),
+            resample_chain_pinned(&outer, 5.0, &pins),
+        );
+        assert_eq!(crossings(&a, &b), 0);
+        // A chain alone is not crowded by its own neighbouring edges.
+        let lone = crowded_vertices(&[(&far[..], false)], 2.5);
+        assert!(lone.is_empty());
     }
 
     #[test]

@@ -60,8 +60,11 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     let mut best: Option<(f64, PartPaths)> = None;
     let mut scores = Vec::new();
     for make in candidates {
-        // (Taut paths over their budget are no candidate.)
-        let Some(p) = make() else { continue };
+        // (Taut paths over their budget are no candidate, nor paths whose ends do not trace
+        // the part: Projection on a part its base line does not see whole.)
+        let Some(p) = make().filter(|p| ends_trace_the_part(p, part)) else {
+            continue;
+        };
         let s = if method == Method::Auto
             || (method == Method::Perimeter && shape == PathShape::Auto)
         {
@@ -74,7 +77,11 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
             best = Some((s, p));
         }
     }
-    let (_, paths) = best.expect("at least one candidate");
+    let paths = match best {
+        Some((_, p)) => p,
+        // Boundary paths run along the part's own outline: their ends are exact.
+        None => perimeter::boundary_paths(part, &mm),
+    };
     let choice = Choice {
         used: paths.used,
         scores,
@@ -82,6 +89,26 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
         depth,
     };
     (paths, choice)
+}
+
+/// Share of a part's area by which its paths' ends may miss its outline (rounding).
+const END_SLACK: f64 = 1e-4;
+
+/// Whether the part's stretch traces C_out at progress 0 and C_in at progress 1: the area
+/// between each end stretch and its chain is within [`END_SLACK`] of the part's area.
+fn ends_trace_the_part(paths: &PartPaths, part: &Part) -> bool {
+    let area = signed_area(&part_ring(part)).abs().max(1e-300);
+    [(0.0, &part.c_out), (1.0, &part.c_in)]
+        .iter()
+        .all(|&(u, chain)| {
+            let t = match paths.kind {
+                PartKind::Absorbed => u,
+                PartKind::Grown => 1.0 - u,
+            };
+            let mut ring = chain.clone();
+            ring.extend(paths.section_at(t).iter().rev().skip(1));
+            signed_area(&ring).abs() <= END_SLACK * area
+        })
 }
 
 /// A part's score: crossings of its moving stretch at ten instants, plus ten times the largest share
