@@ -13,7 +13,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t: f64 = args.get(2).ok_or(usage)?.parse()?;
     input::place(&a, &mut b);
     let m = Morph::new(&a.region, &b.region, &Options::default())?;
-    let rings: Vec<_> = m.rings_at(t).iter().map(|r| dedup_ring(r, 0.0)).collect();
+    // Deduplicated as `crossing_pairs` does, so that its edge indices name these edges.
+    let raw = m.rings_at(t);
+    let tol = svgmorph::geometry::polygon::bbox(raw.iter().flatten())
+        .map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+    let rings: Vec<_> = raw.iter().map(|r| dedup_ring(r, tol)).collect();
     for ((ra, ia), (rb, ib)) in crossing_pairs(&rings) {
         let (r1, r2) = (&rings[ra], &rings[rb]);
         println!(
