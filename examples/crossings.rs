@@ -21,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for ((ra, ia), (rb, ib)) in crossing_pairs(&rings) {
         let (r1, r2) = (&rings[ra], &rings[rb]);
         println!(
-            "edge {ia} ({:.3},{:.3})-({:.3},{:.3}) crosses edge {ib} ({:.3},{:.3})-({:.3},{:.3})",
+            "ring {ra} edge {ia} ({:.3},{:.3})-({:.3},{:.3}) crosses ring {rb} edge {ib} ({:.3},{:.3})-({:.3},{:.3})",
             r1[ia].x,
             r1[ia].y,
             r1[(ia + 1) % r1.len()].x,
