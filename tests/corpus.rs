@@ -115,3 +115,32 @@ fn other_pairs_morph_exactly_or_fail_with_a_message() {
         }
     }
 }
+
+#[test]
+fn a_ring_shaped_island_retracts_without_crossing_itself() {
+    // A disc inside a square frame that does not touch it (resvg's test files all carry such a
+    // frame): the frame is an island with a hole, joined by a slit, and shrinks to a point.
+    use svgmorph::geometry::{rectangle, Point, Region};
+    let disc = |r: f64| -> Vec<Point> {
+        (0..96)
+            .map(|i| {
+                let a = i as f64 / 96.0 * std::f64::consts::TAU;
+                Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
+            })
+            .collect()
+    };
+    let mut hole = rectangle(10.0, 10.0, 190.0, 190.0)[0][0].clone();
+    hole.reverse();
+    let frame = vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole];
+    let a: Region = vec![vec![disc(50.0)], frame];
+    let b: Region = vec![vec![disc(60.0)]];
+    for (from, to) in [(&a, &b), (&b, &a)] {
+        let m = svgmorph::Morph::new(from, to, &svgmorph::Options::default()).unwrap();
+        let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+        let s = summarize(&m, &frames_at(&m, &ts));
+        assert!(s.constant_structure);
+        assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+        assert_eq!(s.self_intersecting, 0, "{s:?}");
+        assert!(s.max_outside < 1e-6, "{s:?}");
+    }
+}

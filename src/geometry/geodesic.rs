@@ -211,6 +211,30 @@ impl Triangulation {
         Some(string_pull(&portals))
     }
 
+    /// The shortest path inside the polygon from a point in it to vertex `v`. Unlike
+    /// [`Self::shortest_path_between`] with the vertex's position, it arrives at this vertex
+    /// by the triangles round it: where the ring passes one point twice (the two sides of a
+    /// slit), each pass is reached from its own side.
+    pub fn shortest_path_to_vertex(&self, p: Point, v: usize) -> Option<Vec<Point>> {
+        let tp = self.locate(p)?;
+        let (v_in, post) = self.anchor(v, v)?;
+        let mut sleeve = self
+            .tree_sleeve(tp, self.around[v_in][0], usize::MAX)
+            .ok()?;
+        let last = sleeve
+            .iter()
+            .position(|&t| self.tris[t].contains(&v_in))
+            .unwrap_or(sleeve.len() - 1);
+        sleeve.truncate(last + 1);
+        let mut path = self.pull(p, self.pts[v_in], &sleeve)?;
+        if v_in != v {
+            path.extend(post.into_iter().rev().skip(1));
+            path.push(self.pts[v]);
+        }
+        path.dedup();
+        Some(path)
+    }
+
     /// The triangles, as their corner points (counter-clockwise).
     pub fn triangles(&self) -> impl Iterator<Item = [Point; 3]> + '_ {
         self.tris.iter().map(|t| t.map(|v| self.pts[v]))
@@ -237,6 +261,13 @@ impl Triangulation {
         let mut path = self.pull(p, q, &sleeve)?;
         path.dedup();
         Some(path)
+    }
+
+    /// The triangles with a corner at vertex `v`, as their corner points.
+    pub fn triangles_at(&self, v: usize) -> impl Iterator<Item = [Point; 3]> + '_ {
+        self.around[v]
+            .iter()
+            .map(|&t| self.tris[t].map(|w| self.pts[w]))
     }
 
     /// The boundary edges of the triangulation, as pairs of ring indices in the triangles'

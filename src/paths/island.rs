@@ -29,13 +29,16 @@ impl IslandPaths {
         let tri = Triangulation::new(ring);
         let pole = tri
             .as_ref()
-            .and_then(|t| t.pole())
+            .and_then(|t| far_from_slits(t, ring).or_else(|| t.pole()))
             .unwrap_or_else(|| centroid(ring));
+        // Paths to each vertex by its own triangles: the two passes along a slit are reached
+        // from their own sides.
         let walks: Vec<Vec<Point>> = ring
             .iter()
-            .map(|&v| {
+            .enumerate()
+            .map(|(i, &v)| {
                 tri.as_ref()
-                    .and_then(|t| t.shortest_path_between(pole, v))
+                    .and_then(|t| t.shortest_path_to_vertex(pole, i))
                     .filter(|w| w.len() >= 2)
                     .unwrap_or_else(|| vec![pole, v])
             })
@@ -62,6 +65,50 @@ impl IslandPaths {
         let s = if self.present_at_start { 1.0 - t } else { t };
         self.paths.iter().map(|p| p.at(s)).collect()
     }
+}
+
+/// For an island whose holes are joined to its outline by slits (its ring passes the slits'
+/// ends twice): the point inside it farthest from the slits, along it. Shrinking to a point
+/// elsewhere, the front would spread along the band both ways round a hole and the ring,
+/// whose order is fixed, would jump across the hole between the two branches; shrinking to
+/// this point, the two branches meet at the slit, where the ring itself turns from the outline
+/// to the hole. `None` for an island without slits.
+fn far_from_slits(tri: &Triangulation, ring: &Ring) -> Option<Point> {
+    let slits: Vec<usize> = passed_twice(ring).into_iter().collect();
+    if slits.is_empty() {
+        return None;
+    }
+    let d = tri.distances_from(&slits);
+    let far = (0..ring.len())
+        .filter(|&i| d[i].is_finite())
+        .max_by(|&a, &b| d[a].total_cmp(&d[b]))?;
+    // The incentre of the roundest triangle at that vertex: inside the island, near it.
+    tri.triangles_at(far)
+        .map(|[a, b, c]| {
+            let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
+            let per = (la + lb + lc).max(1e-300);
+            let r = cross(a, b, c).abs() / per;
+            let centre = Point::new(
+                (la * a.x + lb * b.x + lc * c.x) / per,
+                (la * a.y + lb * b.y + lc * c.y) / per,
+            );
+            (r, centre)
+        })
+        .max_by(|x, y| x.0.total_cmp(&y.0))
+        .map(|(_, c)| c)
+}
+
+/// The vertices of a ring at a point the ring passes more than once (the ends of slits).
+fn passed_twice(ring: &Ring) -> std::collections::BTreeSet<usize> {
+    let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
+    let mut seen: std::collections::HashMap<_, Vec<usize>> = std::collections::HashMap::new();
+    for (i, p) in ring.iter().enumerate() {
+        seen.entry(bits(p)).or_default().push(i);
+    }
+    seen.into_values()
+        .filter(|v| v.len() > 1)
+        .flatten()
+        .collect()
 }
 
 fn centroid(ring: &Ring) -> Point {
