@@ -875,9 +875,18 @@ fn outer_chain(
     let bad = || {
         Error::Unsupported("a part's outline could not be cut at its intersection vertices".into())
     };
-    let i0 = ring
+    // Where the outline passes v_I0 twice (it runs round a core ring and touches itself
+    // there), the pass next to C_in's second vertex is the one C_out leaves from; walking from
+    // the other would trace C_out backwards, round the core the other way from C_in.
+    let next = c_in.get(1).map(|&p| key(p));
+    let passes: Vec<usize> = (0..n).filter(|&i| key(ring[i]) == key(v0)).collect();
+    let i0 = passes
         .iter()
-        .position(|&p| key(p) == key(v0))
+        .copied()
+        .find(|&i| {
+            next.is_some_and(|k| key(ring[(i + 1) % n]) == k || key(ring[(i + n - 1) % n]) == k)
+        })
+        .or_else(|| passes.first().copied())
         .ok_or_else(bad)?;
     let fwd_is_core = core_edges.contains(&edge_key(ring[i0], ring[(i0 + 1) % n]));
     let step = |i: usize| {

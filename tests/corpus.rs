@@ -144,3 +144,27 @@ fn a_ring_shaped_island_retracts_without_crossing_itself() {
         assert!(s.max_outside < 1e-6, "{s:?}");
     }
 }
+
+#[test]
+fn a_part_round_a_piece_of_core_grows_round_it_without_biting_it() {
+    // A square inside a disc, beside another square that sticks out of it: the disc's part
+    // round the inner square is cut from the rest and attached round the whole square. Its
+    // C_out must run round the square the same way as its C_in, or the paths cross the
+    // square and bite it (core coverage fell to 0.32).
+    use svgmorph::geometry::{rectangle, Point, Region};
+    let disc: Vec<Point> = (0..96)
+        .map(|i| {
+            let a = i as f64 / 96.0 * std::f64::consts::TAU;
+            Point::new(100.0 + 60.0 * a.cos(), 100.0 + 60.0 * a.sin())
+        })
+        .collect();
+    let mut a: Region = rectangle(80.0, 80.0, 120.0, 120.0);
+    a.extend(rectangle(20.0, 80.0, 60.0, 120.0));
+    let b: Region = vec![vec![disc]];
+    let m = svgmorph::Morph::new(&a, &b, &svgmorph::Options::default()).unwrap();
+    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+    let s = summarize(&m, &frames_at(&m, &ts));
+    assert!(s.constant_structure);
+    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    assert!(s.min_core_coverage > 0.99, "{s:?}");
+}
