@@ -216,18 +216,16 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     // A part attached along several stretches is cut into parts attached along one each.
     let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
     for (kind, shape) in kept {
-        let on_core = |r: &Ring| core_edges.contains(&edge_key(r[0], r[1 % r.len()]));
+        let touches = |r: &Ring| {
+            (0..r.len()).any(|i| core_edges.contains(&edge_key(r[i], r[(i + 1) % r.len()])))
+        };
         let ring = if shape.len() == 1 {
             Some(shape[0].clone())
-        } else if shape[1..].iter().all(on_core)
-            && (0..shape[0].len()).any(|i| {
-                core_edges.contains(&edge_key(shape[0][i], shape[0][(i + 1) % shape[0].len()]))
-            })
-        {
-            // A part around whole pieces of the core, and attached along its outline too: each
-            // such hole is joined to the outline by a slit, which makes it one more stretch of
-            // core to cut apart.
-            slit_open(&shape[0], &shape[1..])
+        } else if shape[1..].iter().any(touches) {
+            // A part attached along a hole of its own (round a piece of the core, or beside
+            // one): its holes are joined to its outline by slits, which makes each stretch of
+            // core along a hole one more stretch to cut apart.
+            slit_open(&shape[0], &shape[1..], &core_edges)
         } else {
             None
         };
@@ -741,19 +739,38 @@ fn zero_cut(
 
 /// Joins each hole to a closed outline by a slit: the shortest segment between a vertex of
 /// the hole and a vertex of the outline that crosses no edge of either, or of the other holes
-/// (of the eight shortest candidates). The outline runs out along the slit, round the hole
+/// (of the eight shortest candidates), between vertices off the core where there are some. The outline runs out along the slit, round the hole
 /// against the outline's sense, and back. `None` when a hole has no such slit.
-fn slit_open(outline: &Ring, holes: &[Ring]) -> Option<Ring> {
+fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -> Option<Ring> {
     use crate::geometry::polygon::segments_cross;
+    // A vertex off the core on both its edges: a slit from it leaves the stretches of core
+    // whole (a slit from a whole core ring has to start on it).
+    let free = |r: &Ring, i: usize| {
+        let n = r.len();
+        !core_edges.contains(&edge_key(r[(i + n - 1) % n], r[i]))
+            && !core_edges.contains(&edge_key(r[i], r[(i + 1) % n]))
+    };
     let mut ring = outline.clone();
     for (k, hole) in holes.iter().enumerate() {
         let mut h = hole.clone();
         if signed_area(&h) * signed_area(outline) > 0.0 {
             h.reverse();
         }
+        let (ring_free, h_free): (Vec<bool>, Vec<bool>) = (
+            (0..ring.len()).map(|i| free(&ring, i)).collect(),
+            (0..h.len()).map(|j| free(&h, j)).collect(),
+        );
+        let any_free = |v: &[bool]| v.iter().any(|&f| f);
+        let (need_i, need_j) = (any_free(&ring_free), any_free(&h_free));
         let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
         for (i, p) in ring.iter().enumerate() {
+            if need_i && !ring_free[i] {
+                continue;
+            }
             for (j, q) in h.iter().enumerate() {
+                if need_j && !h_free[j] {
+                    continue;
+                }
                 pairs.push((p.distance_squared(*q), i, j));
             }
         }

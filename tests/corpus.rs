@@ -168,3 +168,28 @@ fn a_part_round_a_piece_of_core_grows_round_it_without_biting_it() {
     assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
     assert!(s.min_core_coverage > 0.99, "{s:?}");
 }
+
+#[test]
+fn a_part_attached_along_a_hole_of_its_own_morphs() {
+    // A square frame and a disc that reaches into it from its hole but not to its outer edge:
+    // the frame's part outside the disc touches the core only along its hole (refused as
+    // "could not be cut at its intersection vertices" before).
+    use svgmorph::geometry::{rectangle, Point, Region};
+    let disc: Vec<Point> = (0..96)
+        .map(|i| {
+            let a = i as f64 / 96.0 * std::f64::consts::TAU;
+            Point::new(100.0 + 70.0 * a.cos(), 100.0 + 70.0 * a.sin())
+        })
+        .collect();
+    let mut hole = rectangle(40.0, 40.0, 160.0, 160.0)[0][0].clone();
+    hole.reverse();
+    let frame: Region = vec![vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole]];
+    let b: Region = vec![vec![disc]];
+    for (from, to) in [(&frame, &b), (&b, &frame)] {
+        let m = svgmorph::Morph::new(from, to, &svgmorph::Options::default()).unwrap();
+        let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+        let s = summarize(&m, &frames_at(&m, &ts));
+        assert!(s.constant_structure);
+        assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    }
+}
