@@ -518,7 +518,7 @@ fn cut_apart_at(
             let k = |r: &Ring| outside_stretches(r, core_edges).len();
             k(one) == 1 && k(other) == 1
         };
-        let Some((one, other)) = shortest_cut(ring, o, q)
+        let Some((one, other)) = shortest_cut(ring, o, q, core_edges)
             .filter(single)
             .or_else(|| pinch_midline(ring, q, (s0, e0), &on_core, &single))
         else {
@@ -562,7 +562,7 @@ fn cut_apart_at(
         (1..outs.len()).contains(&k(one)) && (1..outs.len()).contains(&k(other))
     };
     let sides = best
-        .and_then(|(_, x, y)| shortest_cut(ring, x, y))
+        .and_then(|(_, x, y)| shortest_cut(ring, x, y, core_edges))
         .filter(fewer)
         .or_else(|| midline_split(ring, &outs, &on_core, &fewer));
     let Some((one, other)) = sides else {
@@ -589,11 +589,32 @@ fn is_cut(one: &Ring, other: &Ring, whole: &Ring) -> bool {
 
 /// The two sides of a ring cut along the shortest path inside it between its vertices `x`
 /// and `y`; `None` when a side has no area (the path runs along the outline).
-fn shortest_cut(ring: &Ring, x: usize, y: usize) -> Option<(Ring, Ring)> {
+fn shortest_cut(
+    ring: &Ring,
+    x: usize,
+    y: usize,
+    core_edges: &HashSet<(Key, Key)>,
+) -> Option<(Ring, Ring)> {
     let n = ring.len();
     let cut = crate::geometry::geodesic::Triangulation::new(ring)
         .and_then(|t| t.shortest_path(x, y))
         .unwrap_or_else(|| vec![ring[x], ring[y]]);
+    // A path round a corner of the core (through a vertex on it) leaves a side pinched there,
+    // attached at that point as well as along its stretch.
+    let on_core: HashSet<Key> = (0..n)
+        .filter(|&i| {
+            core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]))
+                || core_edges.contains(&edge_key(ring[(i + n - 1) % n], ring[i]))
+        })
+        .map(|i| key(ring[i]))
+        .collect();
+    if cut.len() > 2
+        && cut[1..cut.len() - 1]
+            .iter()
+            .any(|p| on_core.contains(&key(*p)))
+    {
+        return None;
+    }
     // A path that runs along an edge of the outline cuts nothing there.
     let edges: HashSet<(Key, Key)> = (0..n)
         .map(|i| edge_key(ring[i], ring[(i + 1) % n]))

@@ -193,3 +193,27 @@ fn a_part_attached_along_a_hole_of_its_own_morphs() {
         assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
     }
 }
+
+#[test]
+fn a_cut_never_runs_round_a_corner_of_the_core() {
+    // Two squares whose inner corners a disc covers: the disc's part between them is cut
+    // apart, and the shortest cut would run round a square's corner, leaving a piece pinched
+    // at that corner whose paths tangle (core coverage 0.71 in resvg's enable-background
+    // tests, from which this is taken).
+    use svgmorph::geometry::{rectangle, Point, Region};
+    let disc: Vec<Point> = (0..96)
+        .map(|i| {
+            let a = i as f64 / 96.0 * std::f64::consts::TAU;
+            Point::new(100.0 + 60.0 * a.cos(), 100.0 + 60.0 * a.sin())
+        })
+        .collect();
+    let mut a: Region = rectangle(20.0, 20.0, 80.0, 80.0);
+    a.extend(rectangle(20.0, 120.0, 80.0, 180.0));
+    let b: Region = vec![vec![disc]];
+    let m = svgmorph::Morph::new(&a, &b, &svgmorph::Options::default()).unwrap();
+    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+    let s = summarize(&m, &frames_at(&m, &ts));
+    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    assert!(s.min_core_coverage > 0.99, "{s:?}");
+    assert_eq!(s.self_intersecting, 0, "{s:?}");
+}
