@@ -120,15 +120,7 @@ fn other_pairs_morph_exactly_or_fail_with_a_message() {
 fn a_ring_shaped_island_retracts_without_crossing_itself() {
     // A disc inside a square frame that does not touch it (resvg's test files all carry such a
     // frame): the frame is an island with a hole, joined by a slit, and shrinks to a point.
-    use svgmorph::geometry::{rectangle, Point, Region};
-    let disc = |r: f64| -> Vec<Point> {
-        (0..96)
-            .map(|i| {
-                let a = i as f64 / 96.0 * std::f64::consts::TAU;
-                Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
-            })
-            .collect()
-    };
+    use svgmorph::geometry::{rectangle, Region};
     let mut hole = rectangle(10.0, 10.0, 190.0, 190.0)[0][0].clone();
     hole.reverse();
     let frame = vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole];
@@ -151,13 +143,8 @@ fn a_part_round_a_piece_of_core_grows_round_it_without_biting_it() {
     // round the inner square is cut from the rest and attached round the whole square. Its
     // C_out must run round the square the same way as its C_in, or the paths cross the
     // square and bite it (core coverage fell to 0.32).
-    use svgmorph::geometry::{rectangle, Point, Region};
-    let disc: Vec<Point> = (0..96)
-        .map(|i| {
-            let a = i as f64 / 96.0 * std::f64::consts::TAU;
-            Point::new(100.0 + 60.0 * a.cos(), 100.0 + 60.0 * a.sin())
-        })
-        .collect();
+    use svgmorph::geometry::{rectangle, Region};
+    let disc = disc(60.0);
     let mut a: Region = rectangle(80.0, 80.0, 120.0, 120.0);
     a.extend(rectangle(20.0, 80.0, 60.0, 120.0));
     let b: Region = vec![vec![disc]];
@@ -174,13 +161,8 @@ fn a_part_attached_along_a_hole_of_its_own_morphs() {
     // A square frame and a disc that reaches into it from its hole but not to its outer edge:
     // the frame's part outside the disc touches the core only along its hole (refused as
     // "could not be cut at its intersection vertices" before).
-    use svgmorph::geometry::{rectangle, Point, Region};
-    let disc: Vec<Point> = (0..96)
-        .map(|i| {
-            let a = i as f64 / 96.0 * std::f64::consts::TAU;
-            Point::new(100.0 + 70.0 * a.cos(), 100.0 + 70.0 * a.sin())
-        })
-        .collect();
+    use svgmorph::geometry::{rectangle, Region};
+    let disc = disc(70.0);
     let mut hole = rectangle(40.0, 40.0, 160.0, 160.0)[0][0].clone();
     hole.reverse();
     let frame: Region = vec![vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole]];
@@ -200,13 +182,8 @@ fn a_cut_never_runs_round_a_corner_of_the_core() {
     // apart, and the shortest cut would run round a square's corner, leaving a piece pinched
     // at that corner whose paths tangle (core coverage 0.71 in resvg's enable-background
     // tests, from which this is taken).
-    use svgmorph::geometry::{rectangle, Point, Region};
-    let disc: Vec<Point> = (0..96)
-        .map(|i| {
-            let a = i as f64 / 96.0 * std::f64::consts::TAU;
-            Point::new(100.0 + 60.0 * a.cos(), 100.0 + 60.0 * a.sin())
-        })
-        .collect();
+    use svgmorph::geometry::{rectangle, Region};
+    let disc = disc(60.0);
     let mut a: Region = rectangle(20.0, 20.0, 80.0, 80.0);
     a.extend(rectangle(20.0, 120.0, 80.0, 180.0));
     let b: Region = vec![vec![disc]];
@@ -216,4 +193,14 @@ fn a_cut_never_runs_round_a_corner_of_the_core() {
     assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
     assert!(s.min_core_coverage > 0.99, "{s:?}");
     assert_eq!(s.self_intersecting, 0, "{s:?}");
+}
+
+/// A disc of radius `r` round (100, 100), 96 vertices.
+fn disc(r: f64) -> Vec<svgmorph::geometry::Point> {
+    (0..96)
+        .map(|i| {
+            let a = i as f64 / 96.0 * std::f64::consts::TAU;
+            svgmorph::geometry::Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
+        })
+        .collect()
 }

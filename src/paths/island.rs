@@ -84,16 +84,7 @@ fn far_from_slits(tri: &Triangulation, ring: &Ring) -> Option<Point> {
         .max_by(|&a, &b| d[a].total_cmp(&d[b]))?;
     // The incentre of the roundest triangle at that vertex: inside the island, near it.
     tri.triangles_at(far)
-        .map(|[a, b, c]| {
-            let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
-            let per = (la + lb + lc).max(1e-300);
-            let r = cross(a, b, c).abs() / per;
-            let centre = Point::new(
-                (la * a.x + lb * b.x + lc * c.x) / per,
-                (la * a.y + lb * b.y + lc * c.y) / per,
-            );
-            (r, centre)
-        })
+        .map(incircle)
         .max_by(|x, y| x.0.total_cmp(&y.0))
         .map(|(_, c)| c)
 }
@@ -111,6 +102,20 @@ fn passed_twice(ring: &Ring) -> std::collections::BTreeSet<usize> {
         .collect()
 }
 
+/// A triangle's inscribed circle: its radius and centre (a corner for a triangle of no size).
+fn incircle([a, b, c]: [Point; 3]) -> (f64, Point) {
+    let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
+    let per = la + lb + lc;
+    if per <= 0.0 {
+        return (0.0, a);
+    }
+    let centre = Point::new(
+        (la * a.x + lb * b.x + lc * c.x) / per,
+        (la * a.y + lb * b.y + lc * c.y) / per,
+    );
+    (cross(a, b, c).abs() / per, centre)
+}
+
 fn centroid(ring: &Ring) -> Point {
     let n = ring.len().max(1) as f64;
     let (x, y) = ring.iter().fold((0.0, 0.0), |(x, y), p| (x + p.x, y + p.y));
@@ -121,24 +126,7 @@ impl Triangulation {
     /// The incentre of the triangle with the largest inscribed circle.
     pub fn pole(&self) -> Option<Point> {
         self.triangles()
-            .map(|[a, b, c]| {
-                let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
-                let per = la + lb + lc;
-                let r = if per > 0.0 {
-                    cross(a, b, c).abs() / per
-                } else {
-                    0.0
-                };
-                let centre = if per > 0.0 {
-                    Point::new(
-                        (la * a.x + lb * b.x + lc * c.x) / per,
-                        (la * a.y + lb * b.y + lc * c.y) / per,
-                    )
-                } else {
-                    a
-                };
-                (r, centre)
-            })
+            .map(incircle)
             .max_by(|x, y| x.0.total_cmp(&y.0))
             .map(|(_, c)| c)
     }
