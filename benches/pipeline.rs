@@ -172,6 +172,7 @@ fn frames(c: &mut Criterion) {
                 60,
                 Easing::EaseInOut,
                 size,
+                &|| {},
             )
             .unwrap()
         })

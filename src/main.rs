@@ -222,7 +222,7 @@ fn run(args: &Args) -> Result<(), Error> {
                 .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
             )
         };
-        let written = frames::write_frames_with(
+        let written = frames::write_frames(
             &layers,
             view_box,
             dir,

@@ -46,21 +46,9 @@ pub fn render_layers(
 }
 
 /// Writes `count` frames `frame-0000.png`, … into `dir` (created if missing), evenly spaced in
-/// wall time with the given easing; returns the files written.
+/// wall time with the given easing, calling `done` after each frame is written (from any
+/// thread, in any order: for a progress bar); returns the files written.
 pub fn write_frames(
-    layers: &[Layer],
-    view_box: Rect,
-    dir: &Path,
-    count: usize,
-    easing: Easing,
-    size: (u32, u32),
-) -> Result<Vec<PathBuf>> {
-    write_frames_with(layers, view_box, dir, count, easing, size, &|| {})
-}
-
-/// [`write_frames`], calling `done` after each frame is written (from any thread, in any
-/// order): for a progress bar.
-pub fn write_frames_with(
     layers: &[Layer],
     view_box: Rect,
     dir: &Path,
