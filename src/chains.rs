@@ -5,6 +5,7 @@
 //! at its two intersection vertices v_I0, v_I1 into C_in and C_out.
 
 use crate::error::{Error, Result};
+use crate::geometry::point_key as key;
 use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Ring};
 use crate::overlap::Overlap;
@@ -83,11 +84,6 @@ pub struct Layout {
 }
 
 type Key = (u64, u64);
-
-fn key(p: Point) -> Key {
-    // +0.0 and -0.0 are the same point.
-    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
-}
 
 fn edge_key(a: Point, b: Point) -> (Key, Key) {
     let (ka, kb) = (key(a), key(b));

@@ -11,6 +11,12 @@ pub mod resample;
 
 pub use kurbo::Point;
 
+/// A point as the bits of its coordinates, for hashing: the same point of two rings that an
+/// overlay computed once is the same key (+0.0 and −0.0 too).
+pub fn point_key(p: Point) -> (u64, u64) {
+    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
+}
+
 /// A closed polyline; the closing edge from the last point to the first is implied.
 pub type Ring = Vec<Point>;
 

@@ -1,5 +1,6 @@
 //! Equidistant resampling of chains (paper step 3), keeping end points and sharp corners.
 
+use super::point_key as bits;
 use super::polygon::{chain_length, turn_angle};
 use super::Point;
 use std::collections::{HashMap, HashSet};
@@ -18,10 +19,6 @@ pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
 
 /// Points resampling keeps exactly, as their coordinates' bits (see [`crowded_vertices`]).
 pub type Pins = HashSet<(u64, u64)>;
-
-fn bits(p: Point) -> (u64, u64) {
-    ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
-}
 
 /// Whether resampling keeps the chain's vertex `i` (not an end): a corner, or pinned.
 fn kept(chain: &[Point], i: usize, pins: &Pins) -> bool {

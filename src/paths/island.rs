@@ -91,10 +91,11 @@ fn far_from_slits(tri: &Triangulation, ring: &Ring) -> Option<Point> {
 
 /// The vertices of a ring at a point the ring passes more than once (the ends of slits).
 fn passed_twice(ring: &Ring) -> std::collections::BTreeSet<usize> {
-    let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
     let mut seen: std::collections::HashMap<_, Vec<usize>> = std::collections::HashMap::new();
     for (i, p) in ring.iter().enumerate() {
-        seen.entry(bits(p)).or_default().push(i);
+        seen.entry(crate::geometry::point_key(*p))
+            .or_default()
+            .push(i);
     }
     seen.into_values()
         .filter(|v| v.len() > 1)
