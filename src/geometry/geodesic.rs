@@ -211,12 +211,11 @@ impl Triangulation {
         Some(string_pull(&portals))
     }
 
-    /// The shortest path inside the polygon from a point in it to vertex `v`. Unlike
-    /// [`Self::shortest_path_between`] with the vertex's position, it arrives at this vertex
-    /// by the triangles round it: where the ring passes one point twice (the two sides of a
-    /// slit), each pass is reached from its own side.
-    pub fn shortest_path_to_vertex(&self, p: Point, v: usize) -> Option<Vec<Point>> {
-        let tp = self.locate(p)?;
+    /// The shortest path inside the polygon from `p`, a point in triangle `tp` (see
+    /// [`Self::locate`]), to vertex `v`. Unlike [`Self::shortest_path_between`] with the
+    /// vertex's position, it arrives at this vertex by the triangles round it: where the ring
+    /// passes one point twice (the two sides of a slit), each pass is reached from its own side.
+    pub fn shortest_path_to_vertex(&self, p: Point, tp: usize, v: usize) -> Option<Vec<Point>> {
         let (v_in, post) = self.anchor(v, v)?;
         let mut sleeve = self
             .tree_sleeve(tp, self.around[v_in][0], usize::MAX)

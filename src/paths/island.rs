@@ -33,12 +33,14 @@ impl IslandPaths {
             .unwrap_or_else(|| centroid(ring));
         // Paths to each vertex by its own triangles: the two passes along a slit are reached
         // from their own sides.
+        let at_pole = tri.as_ref().and_then(|t| t.locate(pole));
         let walks: Vec<Vec<Point>> = ring
             .iter()
             .enumerate()
             .map(|(i, &v)| {
                 tri.as_ref()
-                    .and_then(|t| t.shortest_path_to_vertex(pole, i))
+                    .zip(at_pole)
+                    .and_then(|(t, tp)| t.shortest_path_to_vertex(pole, tp, i))
                     .filter(|w| w.len() >= 2)
                     .unwrap_or_else(|| vec![pole, v])
             })
