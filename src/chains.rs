@@ -99,8 +99,9 @@ fn edge_key(a: Point, b: Point) -> (Key, Key) {
 /// Every ring of every core component becomes an outline of the morph. A part attached to a
 /// core ring along one stretch morphs by its paths; a part that touches no core ring (an
 /// island) or that fills a hole of the core entirely becomes an [`Island`] that grows from, or
-/// shrinks to, a point inside it. A part attached along several stretches, or a part with a hole
-/// of its own, is reported as unsupported.
+/// shrinks to, a point inside it. A part attached along several stretches, or along a hole of
+/// its own, is cut into parts attached along one each (see `cut_apart`); one that cannot be
+/// cut is reported as unsupported.
 pub fn layout(ov: &Overlap) -> Result<Layout> {
     layout_with(ov, true, 0.0)
 }
@@ -487,6 +488,7 @@ fn cut_apart_at(
     }
     let on_core = |i: usize| core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]));
     let outs = outside_stretches(ring, core_edges);
+    let stretches = |r: &Ring| outside_stretches(r, core_edges).len();
     if outs.len() == 1 {
         // One outside stretch, but the core stretch passes a point where the core touches
         // itself: two stretches of the core that meet there. Cut from that point.
@@ -510,19 +512,11 @@ fn cut_apart_at(
             })
             .unwrap_or(s0);
         // Each side must be attached along one stretch.
-        let single = |(one, other): &(Ring, Ring)| {
-            let k = |r: &Ring| outside_stretches(r, core_edges).len();
-            k(one) == 1 && k(other) == 1
-        };
-        let Some((one, other)) = shortest_cut(ring, o, q, core_edges)
+        let single = |(one, other): &(Ring, Ring)| stretches(one) == 1 && stretches(other) == 1;
+        let sides = shortest_cut(ring, o, q, core_edges)
             .filter(single)
-            .or_else(|| pinch_midline(ring, q, (s0, e0), &on_core, &single))
-        else {
-            return vec![ring.clone()];
-        };
-        let mut out = cut_apart_at(&one, core_edges, pinches, depth + 1);
-        out.extend(cut_apart_at(&other, core_edges, pinches, depth + 1));
-        return out;
+            .or_else(|| pinch_midline(ring, q, (s0, e0), &on_core, &single));
+        return cut_further(ring, sides, core_edges, pinches, depth);
     }
     if outs.len() < 2 {
         return vec![ring.clone()];
@@ -554,13 +548,23 @@ fn cut_apart_at(
     // two stretches): then the line midway between the stretches.
     // A cut must leave each side attached along fewer stretches than the whole.
     let fewer = |(one, other): &(Ring, Ring)| {
-        let k = |r: &Ring| outside_stretches(r, core_edges).len();
-        (1..outs.len()).contains(&k(one)) && (1..outs.len()).contains(&k(other))
+        (1..outs.len()).contains(&stretches(one)) && (1..outs.len()).contains(&stretches(other))
     };
     let sides = best
         .and_then(|(_, x, y)| shortest_cut(ring, x, y, core_edges))
         .filter(fewer)
         .or_else(|| midline_split(ring, &outs, &on_core, &fewer));
+    cut_further(ring, sides, core_edges, pinches, depth)
+}
+
+/// The pieces of both sides of a cut, each cut further; the ring itself if it had no cut.
+fn cut_further(
+    ring: &Ring,
+    sides: Option<(Ring, Ring)>,
+    core_edges: &HashSet<(Key, Key)>,
+    pinches: &HashSet<Key>,
+    depth: usize,
+) -> Vec<Ring> {
     let Some((one, other)) = sides else {
         return vec![ring.clone()];
     };
@@ -584,7 +588,8 @@ fn is_cut(one: &Ring, other: &Ring, whole: &Ring) -> bool {
 }
 
 /// The two sides of a ring cut along the shortest path inside it between its vertices `x`
-/// and `y`; `None` when a side has no area (the path runs along the outline).
+/// and `y`; `None` when they are no true cut ([`is_cut`]), or the path runs along an edge of
+/// the outline or through a vertex on the core.
 fn shortest_cut(
     ring: &Ring,
     x: usize,
@@ -634,8 +639,8 @@ fn shortest_cut(
 /// as far (inside it) from its first stretch as from all the others: the first stretch's side
 /// keeps that stretch, the other side the rest. `outs` are the outside stretches as (first,
 /// last vertex) in ring order; the first core stretch runs from the last one's end to the
-/// first one's start. The line runs from the first outside stretch to the last; `None` when it
-/// does not (the part is not a band between its stretches) or a side would have no area.
+/// first one's start. The two sides are the first that `accept` takes (see [`zero_cut`]);
+/// `None` when there are none.
 fn midline_split(
     ring: &Ring,
     outs: &[(usize, usize)],
@@ -756,8 +761,9 @@ fn zero_cut(
 
 /// Joins each hole to a closed outline by a slit: the shortest segment between a vertex of
 /// the hole and a vertex of the outline that crosses no edge of either, or of the other holes
-/// (of the eight shortest candidates), between vertices off the core where there are some. The outline runs out along the slit, round the hole
-/// against the outline's sense, and back. `None` when a hole has no such slit.
+/// (of the eight shortest candidates), between vertices off the core where there are some. The
+/// outline runs out along the slit, round the hole against the outline's sense, and back.
+/// `None` when a hole has no such slit.
 fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -> Option<Ring> {
     use crate::geometry::polygon::segments_cross;
     // A vertex off the core on both its edges: a slit from it leaves the stretches of core
