@@ -3,7 +3,7 @@
 //! All three come from one i_overlay graph built with the exact (i64) engine and with collinear
 //! points kept, so a vertex shared by the core and a part is the same `f64` pair in both.
 
-use crate::geometry::polygon::region_area;
+use crate::geometry::polygon::{region_area, shape_area};
 use crate::geometry::Point;
 use crate::geometry::{region_from_xy, region_to_xy, Region};
 use i_overlay::core::extract::BooleanExtractionBuffer;
@@ -110,9 +110,9 @@ pub fn overlap_with_core(a: &Region, b: &Region, choice: CoreChoice) -> Result<O
     let k = match choice {
         CoreChoice::All => return Ok(all),
         CoreChoice::Rank(n) => {
+            let areas: Vec<f64> = all.core.iter().map(|shape| shape_area(shape)).collect();
             let mut order: Vec<usize> = (0..all.core.len()).collect();
-            let area = |i: usize| region_area(&vec![all.core[i].clone()]);
-            order.sort_by(|&x, &y| area(y).total_cmp(&area(x)));
+            order.sort_by(|&x, &y| areas[y].total_cmp(&areas[x]));
             *order.get(n - 1).ok_or_else(|| {
                 format!(
                     "--core {n}: the overlap has {} component{}",

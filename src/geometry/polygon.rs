@@ -26,21 +26,21 @@ pub fn signed_area(ring: &[Point]) -> f64 {
 
 /// Area of a region: outer rings count positive, holes negative, whatever their orientation.
 pub fn region_area(region: &Region) -> f64 {
-    region
+    region.iter().map(|shape| shape_area(shape)).sum()
+}
+
+/// Area of one shape of a region: its outer ring less its holes, whatever their orientation.
+pub fn shape_area(shape: &[Ring]) -> f64 {
+    shape
         .iter()
-        .map(|shape| {
-            shape
-                .iter()
-                .enumerate()
-                .map(|(i, r)| {
-                    let a = signed_area(r).abs();
-                    if i == 0 {
-                        a
-                    } else {
-                        -a
-                    }
-                })
-                .sum::<f64>()
+        .enumerate()
+        .map(|(i, r)| {
+            let a = signed_area(r).abs();
+            if i == 0 {
+                a
+            } else {
+                -a
+            }
         })
         .sum()
 }

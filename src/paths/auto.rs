@@ -62,7 +62,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     for make in candidates {
         // (Taut paths over their budget are no candidate, nor paths whose ends do not trace
         // the part: Projection on a part its base line does not see whole.)
-        let Some(p) = make().filter(|p| ends_trace_the_part(p, part)) else {
+        let Some(p) = make().filter(|p| ends_trace_the_part(p, part, area)) else {
             continue;
         };
         let s = if method == Method::Auto
@@ -95,9 +95,8 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
 const END_SLACK: f64 = 1e-4;
 
 /// Whether the part's stretch traces C_out at progress 0 and C_in at progress 1: the area
-/// between each end stretch and its chain is within [`END_SLACK`] of the part's area.
-fn ends_trace_the_part(paths: &PartPaths, part: &Part) -> bool {
-    let area = signed_area(&part_ring(part)).abs().max(1e-300);
+/// between each end stretch and its chain is within [`END_SLACK`] of the part's `area`.
+fn ends_trace_the_part(paths: &PartPaths, part: &Part, area: f64) -> bool {
     [(0.0, &part.c_out), (1.0, &part.c_in)]
         .iter()
         .all(|&(u, chain)| {
@@ -107,7 +106,7 @@ fn ends_trace_the_part(paths: &PartPaths, part: &Part) -> bool {
             };
             let mut ring = chain.clone();
             ring.extend(paths.section_at(t).iter().rev().skip(1));
-            signed_area(&ring).abs() <= END_SLACK * area
+            signed_area(&ring).abs() <= END_SLACK * area.max(1e-300)
         })
 }
 
