@@ -3,6 +3,7 @@
 
 mod common;
 
+use svgmorph::geometry::{rectangle, Point, Region, Ring};
 use svgmorph::quality::{frames_at, summarize};
 use svgmorph::timeline::{key_times, Easing};
 
@@ -120,18 +121,10 @@ fn other_pairs_morph_exactly_or_fail_with_a_message() {
 fn a_ring_shaped_island_retracts_without_crossing_itself() {
     // A disc inside a square frame that does not touch it (resvg's test files all carry such a
     // frame): the frame is an island with a hole, joined by a slit, and shrinks to a point.
-    use svgmorph::geometry::{rectangle, Region};
-    let mut hole = rectangle(10.0, 10.0, 190.0, 190.0)[0][0].clone();
-    hole.reverse();
-    let frame = vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole];
-    let a: Region = vec![vec![disc(50.0)], frame];
+    let a: Region = vec![vec![disc(50.0)], square_frame(10.0)];
     let b: Region = vec![vec![disc(60.0)]];
     for (from, to) in [(&a, &b), (&b, &a)] {
-        let m = svgmorph::Morph::new(from, to, &svgmorph::Options::default()).unwrap();
-        let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
-        let s = summarize(&m, &frames_at(&m, &ts));
-        assert!(s.constant_structure);
-        assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+        let s = measured(from, to);
         assert_eq!(s.self_intersecting, 0, "{s:?}");
         assert!(s.max_outside < 1e-6, "{s:?}");
     }
@@ -143,16 +136,9 @@ fn a_part_round_a_piece_of_core_grows_round_it_without_biting_it() {
     // round the inner square is cut from the rest and attached round the whole square. Its
     // C_out must run round the square the same way as its C_in, or the paths cross the
     // square and bite it (core coverage fell to 0.32).
-    use svgmorph::geometry::{rectangle, Region};
-    let disc = disc(60.0);
     let mut a: Region = rectangle(80.0, 80.0, 120.0, 120.0);
     a.extend(rectangle(20.0, 80.0, 60.0, 120.0));
-    let b: Region = vec![vec![disc]];
-    let m = svgmorph::Morph::new(&a, &b, &svgmorph::Options::default()).unwrap();
-    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
-    let s = summarize(&m, &frames_at(&m, &ts));
-    assert!(s.constant_structure);
-    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    let s = measured(&a, &vec![vec![disc(60.0)]]);
     assert!(s.min_core_coverage > 0.99, "{s:?}");
 }
 
@@ -161,46 +147,49 @@ fn a_part_attached_along_a_hole_of_its_own_morphs() {
     // A square frame and a disc that reaches into it from its hole but not to its outer edge:
     // the frame's part outside the disc touches the core only along its hole (refused as
     // "could not be cut at its intersection vertices" before).
-    use svgmorph::geometry::{rectangle, Region};
-    let disc = disc(70.0);
-    let mut hole = rectangle(40.0, 40.0, 160.0, 160.0)[0][0].clone();
-    hole.reverse();
-    let frame: Region = vec![vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole]];
-    let b: Region = vec![vec![disc]];
-    for (from, to) in [(&frame, &b), (&b, &frame)] {
-        let m = svgmorph::Morph::new(from, to, &svgmorph::Options::default()).unwrap();
-        let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
-        let s = summarize(&m, &frames_at(&m, &ts));
-        assert!(s.constant_structure);
-        assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
-    }
+    let frame: Region = vec![square_frame(40.0)];
+    let b: Region = vec![vec![disc(70.0)]];
+    measured(&frame, &b);
+    measured(&b, &frame);
 }
 
 #[test]
 fn a_cut_never_runs_round_a_corner_of_the_core() {
     // Two squares whose inner corners a disc covers: the disc's part between them is cut
     // apart, and the shortest cut would run round a square's corner, leaving a piece pinched
-    // at that corner whose paths tangle (core coverage 0.71 in resvg's enable-background
-    // tests, from which this is taken).
-    use svgmorph::geometry::{rectangle, Region};
-    let disc = disc(60.0);
+    // at that corner whose paths tangle (core coverage 0.63; 0.71 in resvg's
+    // enable-background tests, from which this is taken).
     let mut a: Region = rectangle(20.0, 20.0, 80.0, 80.0);
     a.extend(rectangle(20.0, 120.0, 80.0, 180.0));
-    let b: Region = vec![vec![disc]];
-    let m = svgmorph::Morph::new(&a, &b, &svgmorph::Options::default()).unwrap();
-    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
-    let s = summarize(&m, &frames_at(&m, &ts));
-    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    let s = measured(&a, &vec![vec![disc(60.0)]]);
     assert!(s.min_core_coverage > 0.99, "{s:?}");
     assert_eq!(s.self_intersecting, 0, "{s:?}");
 }
 
+/// The measures of the morph of `a` into `b` over 21 keyframes, checked for one command
+/// structure and exact end frames.
+fn measured(a: &Region, b: &Region) -> svgmorph::quality::Measures {
+    let m = svgmorph::Morph::new(a, b, &svgmorph::Options::default()).unwrap();
+    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+    let s = summarize(&m, &frames_at(&m, &ts));
+    assert!(s.constant_structure, "{s:?}");
+    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    s
+}
+
 /// A disc of radius `r` round (100, 100), 96 vertices.
-fn disc(r: f64) -> Vec<svgmorph::geometry::Point> {
+fn disc(r: f64) -> Ring {
     (0..96)
         .map(|i| {
             let a = i as f64 / 96.0 * std::f64::consts::TAU;
-            svgmorph::geometry::Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
+            Point::new(100.0 + r * a.cos(), 100.0 + r * a.sin())
         })
         .collect()
+}
+
+/// The square 0..200 with the square `inset`..200 − `inset` cut out of it: a shape with a hole.
+fn square_frame(inset: f64) -> Vec<Ring> {
+    let mut hole = rectangle(inset, inset, 200.0 - inset, 200.0 - inset)[0][0].clone();
+    hole.reverse();
+    vec![rectangle(0.0, 0.0, 200.0, 200.0)[0][0].clone(), hole]
 }
