@@ -1,0 +1,62 @@
+//! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey),
+//! within a window: for looking at where in-between outlines meet.
+//!
+//! `cargo run --release --example frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1]`
+
+use svgmorph::{input, Morph, Options};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = "usage: frame_svg A.svg B.svg T OUT.svg [X0 Y0 X1 Y1]";
+    let a = input::load(args.first().ok_or(usage)?.as_ref())?;
+    let mut b = input::load(args.get(1).ok_or(usage)?.as_ref())?;
+    let t: f64 = args.get(2).ok_or(usage)?.parse()?;
+    let out = args.get(3).ok_or(usage)?;
+    let vb = input::place(&a, &mut b);
+    let (x0, y0, x1, y1) = if args.len() >= 8 {
+        let v: Vec<f64> = args[4..8]
+            .iter()
+            .map(|s| s.parse())
+            .collect::<Result<_, _>>()?;
+        (v[0], v[1], v[2], v[3])
+    } else {
+        (vb.x0, vb.y0, vb.x1, vb.y1)
+    };
+    let m = Morph::new(&a.region, &b.region, &Options::default())?;
+    let w = (x1 - x0).max(y1 - y0) / 800.0;
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{x0} {y0} {} {}\" width=\"1000\" height=\"1000\"><rect x=\"{x0}\" y=\"{y0}\" width=\"{}\" height=\"{}\" fill=\"white\"/>",
+        x1 - x0, y1 - y0, x1 - x0, y1 - y0
+    );
+    let poly = |pts: &[kurbo::Point], fill: &str, stroke: &str| {
+        let d: Vec<String> = pts
+            .iter()
+            .map(|p| format!("{:.3},{:.3}", p.x, p.y))
+            .collect();
+        format!(
+            "<polygon points=\"{}\" fill=\"{fill}\" stroke=\"{stroke}\" stroke-width=\"{w}\"/>",
+            d.join(" ")
+        )
+    };
+    for r in m.overlap.core.iter().flatten() {
+        s += &poly(r, "#ddd", "none");
+    }
+    let colours = [
+        "red", "blue", "green", "orange", "purple", "brown", "magenta", "teal",
+    ];
+    for (i, r) in m.rings_at(t).iter().enumerate() {
+        s += &poly(r, "none", colours[i % colours.len()]);
+        for p in r {
+            s += &format!(
+                "<circle cx=\"{:.3}\" cy=\"{:.3}\" r=\"{}\" fill=\"{}\"/>",
+                p.x,
+                p.y,
+                1.5 * w,
+                colours[i % colours.len()]
+            );
+        }
+    }
+    s += "</svg>";
+    std::fs::write(out, s)?;
+    Ok(())
+}
