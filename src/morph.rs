@@ -22,6 +22,10 @@ use rayon::prelude::*;
 /// error on small details); a morph beyond it is refused.
 pub const END_TOLERANCE: f64 = 0.01;
 
+/// How far, in spacings, a vertex of an in-between frame may be moved to undo a hairline
+/// crossing with a neighbouring front (see [`merge::untangle`]).
+pub const UNTANGLE_REACH: f64 = 0.5;
+
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
 
@@ -87,6 +91,8 @@ pub struct Morph {
     tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
     pub offset: Vec2,
+    /// How far [`merge::untangle`] may move a vertex of an in-between frame.
+    reach: f64,
 }
 
 impl Morph {
@@ -169,6 +175,7 @@ impl Morph {
             islands,
             tracks,
             offset,
+            reach: UNTANGLE_REACH * spacing,
         };
         morph.check_ends()?;
         Ok(morph)
@@ -201,6 +208,9 @@ impl Morph {
     pub fn rings_at(&self, t: f64) -> Vec<Ring> {
         let t = t.clamp(0.0, 1.0);
         let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, t);
+        if t > 0.0 && t < 1.0 {
+            merge::untangle(&mut rings, &self.tracks, self.reach);
+        }
         if self.offset != Vec2::ZERO {
             let back = -self.offset * t;
             for p in rings.iter_mut().flatten() {

@@ -1,5 +1,6 @@
 //! The corpus pairs: the paper's case (pairs whose `needs` is empty) must meet the quality
-//! measures on every keyframe; every other pair must morph or fail with a clear error.
+//! measures on every keyframe; every other pair must morph with exact ends and no
+//! self-intersecting keyframe, or (bad inputs only) fail with a clear error.
 
 mod common;
 
@@ -93,12 +94,24 @@ fn other_pairs_morph_exactly_or_fail_with_a_message() {
     for pair in common::pairs().into_iter().filter(|p| !p.needs.is_empty()) {
         match common::morph(&pair) {
             Ok((m, ..)) => {
-                let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
+                let fs = frames_at(&m, &instants());
+                let s = summarize(&m, &fs);
                 assert!(s.constant_structure, "{}", pair.name());
                 assert!(
                     s.start_error < 0.005 && s.end_error < 0.005,
                     "{}: {s:?}",
                     pair.name()
+                );
+                let crossing: Vec<String> = fs
+                    .iter()
+                    .filter(|f| f.crossings > 0)
+                    .map(|f| format!("{:.3}", f.t))
+                    .collect();
+                assert!(
+                    crossing.is_empty(),
+                    "{}: self-intersecting at t = {}",
+                    pair.name(),
+                    crossing.join(", ")
                 );
             }
             Err(e) => {

@@ -92,16 +92,10 @@ pub fn segments_cross_eps(p1: Point, p2: Point, q1: Point, q2: Point, tol: f64) 
 
 /// Removes consecutive repeated points (and a last point equal to the first) from a ring.
 pub fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
-    let mut out: Ring = Vec::with_capacity(ring.len());
-    for &p in ring {
-        if out.last().is_none_or(|q: &Point| q.distance(p) > tol) {
-            out.push(p);
-        }
-    }
-    while out.len() > 1 && out[0].distance(out[out.len() - 1]) <= tol {
-        out.pop();
-    }
-    out
+    dedup_indices(ring, tol)
+        .into_iter()
+        .map(|i| ring[i])
+        .collect()
 }
 
 /// Number of pairs of edges of the rings that cross each other (a ring with itself included).
@@ -116,47 +110,62 @@ pub fn crossings_up_to(rings: &[Ring], cap: usize) -> usize {
     crossing_pairs_up_to(rings, cap).len()
 }
 
-/// The crossing pairs of edges, each as ((ring, edge), (ring, edge)); edge i runs from vertex i
-/// to vertex i + 1 of the ring with consecutive repeats removed.
+/// One edge of a ring, by the indices of its end vertices in the ring as given (an edge can
+/// skip repeated points).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EdgeRef {
+    /// Index of the ring.
+    pub ring: usize,
+    /// Index of the edge's first vertex.
+    pub from: usize,
+    /// Index of the edge's last vertex.
+    pub to: usize,
+}
+
+/// The crossing pairs of edges.
 ///
 /// Points closer than a billionth of the drawing's size count as one (bunched vertices of a
 /// front differ by rounding only), and so does touching within that distance.
-pub fn crossing_pairs(rings: &[Ring]) -> Vec<((usize, usize), (usize, usize))> {
+pub fn crossing_pairs(rings: &[Ring]) -> Vec<(EdgeRef, EdgeRef)> {
     crossing_pairs_up_to(rings, usize::MAX)
 }
 
 /// [`crossing_pairs`], the first `cap` found.
-pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<((usize, usize), (usize, usize))> {
+pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
     let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
-    let mut edges: Vec<(Point, Point, usize, usize, usize)> = Vec::new();
+    // Each edge with its position in its ring's edge list (to tell neighbours apart) and the
+    // length of that list.
+    let mut edges: Vec<(Point, Point, EdgeRef, usize, usize)> = Vec::new();
     for (ri, ring) in rings.iter().enumerate() {
-        let r = dedup_ring(ring, tol);
-        let n = r.len();
+        let kept = dedup_indices(ring, tol);
+        let n = kept.len();
         if n < 3 {
             continue;
         }
-        for i in 0..n {
-            edges.push((r[i], r[(i + 1) % n], ri, i, n));
+        for k in 0..n {
+            let (from, to) = (kept[k], kept[(k + 1) % n]);
+            let e = EdgeRef { ring: ri, from, to };
+            edges.push((ring[from], ring[to], e, k, n));
         }
     }
     edges.sort_by(|a, b| a.0.x.min(a.1.x).total_cmp(&b.0.x.min(b.1.x)));
     let mut found = Vec::new();
     for i in 0..edges.len() {
-        let (a1, a2, ra, ia, na) = edges[i];
+        let (a1, a2, ea, ka, na) = edges[i];
         let max_x = a1.x.max(a2.x);
         for e in &edges[i + 1..] {
-            let (b1, b2, rb, ib, _) = *e;
+            let (b1, b2, eb, kb, _) = *e;
             if b1.x.min(b2.x) > max_x {
                 break;
             }
-            if ra == rb && ((ia + 1) % na == ib || (ib + 1) % na == ia) {
+            if ea.ring == eb.ring && ((ka + 1) % na == kb || (kb + 1) % na == ka) {
                 continue;
             }
             if a1.y.max(a2.y) < b1.y.min(b2.y) || b1.y.max(b2.y) < a1.y.min(a2.y) {
                 continue;
             }
             if segments_cross_eps(a1, a2, b1, b2, tol) {
-                found.push(((ra, ia), (rb, ib)));
+                found.push((ea, eb));
                 if found.len() >= cap {
                     return found;
                 }
@@ -164,6 +173,20 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<((usize, usize), 
         }
     }
     found
+}
+
+/// The indices of the points [`dedup_ring`] keeps.
+fn dedup_indices(ring: &[Point], tol: f64) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(ring.len());
+    for (i, &p) in ring.iter().enumerate() {
+        if out.last().is_none_or(|&q| ring[q].distance(p) > tol) {
+            out.push(i);
+        }
+    }
+    while out.len() > 1 && ring[out[0]].distance(ring[out[out.len() - 1]]) <= tol {
+        out.pop();
+    }
+    out
 }
 
 /// The point where segments p1–p2 and q1–q2 meet (on their lines; the middle of p1–p2 if
