@@ -60,7 +60,8 @@ struct Args {
     #[arg(long)]
     strict: bool,
     /// Move the destination by DX,DY (user units) for the morph, undone over time: chooses how
-    /// the shapes overlap. Without it, shapes that do not overlap are put centroid on centroid.
+    /// the shapes overlap. Without it, shapes that do not overlap are put centroid on centroid (or
+    /// pole on pole where that does not overlap either).
     #[arg(long, value_name = "DX,DY", value_parser = parse_offset, allow_hyphen_values = true)]
     offset: Option<(f64, f64)>,
     /// Which part of the overlap stays put: all (every component), N (the N-th largest

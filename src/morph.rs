@@ -43,7 +43,8 @@ pub struct Options {
     pub strict: bool,
     /// Move the destination by this for the morph (the move is undone over time), choosing
     /// how the two shapes overlap; by default they are used where they are drawn, and shapes
-    /// that do not overlap are put centroid on centroid.
+    /// that do not overlap are put centroid on centroid, or pole on pole where that does not
+    /// overlap either (see [`pole`]).
     pub offset: Option<Vec2>,
     /// Which components of the overlap are the core; by default all of them.
     pub core: CoreChoice,
@@ -131,6 +132,17 @@ impl Morph {
         {
             offset = centroid(a) - centroid(b);
             ov = overlap(&translated(b, offset))?;
+            // Centroids can fall outside their shapes (a ring round the other shape, say);
+            // poles never do, so pole on pole always overlaps.
+            if ov.core.is_empty() {
+                // Of the poles, the ones nearest each other: the least move.
+                if let Some(pa) = pole(a, centroid(b)) {
+                    if let Some(pb) = pole(b, pa) {
+                        offset = pa - pb;
+                        ov = overlap(&translated(b, offset))?;
+                    }
+                }
+            }
         }
         let spacing = spacing(a, b, options.density)?;
         // Slivers are as thin as flattening error: a few times its tolerance, at most a quarter
@@ -140,7 +152,7 @@ impl Morph {
         let min_width = (4.0 * crate::geometry::flatten::tolerance_for(diag)).min(0.25 * spacing);
         if ov.core.is_empty() && offset != Vec2::ZERO && options.offset.is_none() {
             return Err(Error::NoCrossing(
-                "the shapes do not overlap, even centroid on centroid; choose where they meet with --offset DX,DY".into(),
+                "the shapes do not overlap, even centroid on centroid or pole on pole; choose where they meet with --offset DX,DY".into(),
             ));
         }
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
@@ -226,7 +238,8 @@ impl Morph {
     }
 }
 
-fn translated(r: &Region, d: Vec2) -> Region {
+/// `r` moved by `d`.
+pub(crate) fn translated(r: &Region, d: Vec2) -> Region {
     r.iter()
         .map(|s| {
             s.iter()
@@ -234,6 +247,44 @@ fn translated(r: &Region, d: Vec2) -> Region {
                 .collect()
         })
         .collect()
+}
+
+/// How deep, as a share of the deepest, a point of a region may be and still count as a pole.
+const POLE_DEPTH: f64 = 0.9;
+
+/// A pole of a region nearest to `near`: of the centres of the circles inscribed in the
+/// triangles of its triangulation (holes respected), those at least [`POLE_DEPTH`] as wide as
+/// the widest, the nearest. A point well inside the region; `None` for a region with no area.
+pub fn pole(r: &Region, near: Point) -> Option<Point> {
+    use crate::geometry::polygon::cross;
+    let mut circles: Vec<(f64, Point)> = Vec::new();
+    for component in r {
+        let mut pts: Vec<Point> = Vec::new();
+        let mut holes: Vec<u32> = Vec::new();
+        for (i, ring) in component.iter().enumerate() {
+            if i > 0 {
+                holes.push(pts.len() as u32);
+            }
+            pts.extend_from_slice(ring);
+        }
+        let mut idx: Vec<u32> = Vec::new();
+        earcut::Earcut::new().earcut(pts.iter().map(|p| [p.x, p.y]), &holes, &mut idx);
+        for t in idx.chunks_exact(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| pts[i as usize]);
+            let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
+            let per = la + lb + lc;
+            if per > 0.0 {
+                let centre = (a.to_vec2() * la + b.to_vec2() * lb + c.to_vec2() * lc) / per;
+                circles.push((cross(a, b, c).abs() / per, centre.to_point()));
+            }
+        }
+    }
+    let widest = circles.iter().map(|c| c.0).fold(0.0, f64::max);
+    circles
+        .into_iter()
+        .filter(|&(radius, _)| widest > 0.0 && radius >= POLE_DEPTH * widest)
+        .map(|(_, centre)| centre)
+        .min_by(|p, q| p.distance(near).total_cmp(&q.distance(near)))
 }
 
 /// Area-weighted centroid of a region (holes subtract).

@@ -1,4 +1,8 @@
 //! The quality measures of a morph (design notes, "Quality measures"), over keyframes.
+//!
+//! Shapes moved to overlap (see [`crate::Options::offset`]) are measured where the morph
+//! happens: core, parts and A ∪ B with the destination moved, each frame with its share of the
+//! move undone; the end frames are compared with A and B where they are drawn.
 
 use crate::geometry::polygon::{crossings, region_area};
 use crate::geometry::{Region, Ring};
@@ -77,7 +81,11 @@ pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
 pub fn frames_at(morph: &Morph, ts: &[f64]) -> Vec<Frame> {
     let c = &morph.overlap.core;
     let (p, q) = (&morph.overlap.absorbed, &morph.overlap.grown);
-    let union = boolean(&morph.a, &morph.b, OverlayRule::Union);
+    // A morph of shapes moved to overlap happens where they were put (the destination moved
+    // by the offset), and the move is undone over time: core, parts and A ∪ B are measured
+    // there, against the frame with its share of the move taken back out.
+    let placed = crate::morph::translated(&morph.b, morph.offset);
+    let union = boolean(&morph.a, &placed, OverlayRule::Union);
     let (ac, ap, aq, au) = (
         region_area(c),
         region_area(p),
@@ -88,6 +96,11 @@ pub fn frames_at(morph: &Morph, ts: &[f64]) -> Vec<Frame> {
         .map(|&t| {
             let rings = morph.rings_at(t);
             let mr = as_region(&rings);
+            let here = if morph.offset == kurbo::Vec2::ZERO {
+                mr.clone()
+            } else {
+                crate::morph::translated(&mr, morph.offset * t)
+            };
             let end_error = if t == 0.0 {
                 area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a)
             } else if t == 1.0 {
@@ -100,18 +113,18 @@ pub fn frames_at(morph: &Morph, ts: &[f64]) -> Vec<Frame> {
                 ring_lengths: rings.iter().map(|r| r.len()).collect(),
                 crossings: crossings(&rings),
                 core_coverage: if ac > 0.0 {
-                    area_with(&mr, c, OverlayRule::Intersect) / ac
+                    area_with(&here, c, OverlayRule::Intersect) / ac
                 } else {
                     1.0
                 },
-                outside: area_with(&mr, &union, OverlayRule::Difference) / au,
+                outside: area_with(&here, &union, OverlayRule::Difference) / au,
                 absorbed_left: if ap > 0.0 {
-                    area_with(&mr, p, OverlayRule::Intersect) / ap
+                    area_with(&here, p, OverlayRule::Intersect) / ap
                 } else {
                     0.0
                 },
                 grown_so_far: if aq > 0.0 {
-                    area_with(&mr, q, OverlayRule::Intersect) / aq
+                    area_with(&here, q, OverlayRule::Intersect) / aq
                 } else {
                     0.0
                 },

@@ -179,6 +179,26 @@ fn a_cut_never_runs_round_a_corner_of_the_core() {
     assert_eq!(s.self_intersecting, 0, "{s:?}");
 }
 
+#[test]
+fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
+    // The disc sits in the frame's hole: their centroids coincide and still do not overlap.
+    let frame = vec![square_frame(10.0)];
+    let disc = vec![vec![disc(60.0)]];
+    for (a, b) in [(&frame, &disc), (&disc, &frame)] {
+        let m = svgmorph::Morph::new(a, b, &svgmorph::Options::default()).unwrap();
+        assert!(m.offset.hypot() > 1.0, "moved to overlap: {:?}", m.offset);
+        let s = measured(a, b);
+        assert_eq!(s.self_intersecting, 0, "{s:?}");
+        assert!(s.min_core_coverage > 0.99, "{s:?}");
+        assert!(s.max_outside < 0.01, "{s:?}");
+    }
+    let strict = svgmorph::Options {
+        strict: true,
+        ..Default::default()
+    };
+    assert!(svgmorph::Morph::new(&frame, &disc, &strict).is_err());
+}
+
 /// The measures of the morph of `a` into `b` over 21 keyframes, checked for one command
 /// structure and exact end frames.
 fn measured(a: &Region, b: &Region) -> svgmorph::quality::Measures {
