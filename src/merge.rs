@@ -102,7 +102,7 @@ const UNTANGLE_PASSES: usize = 8;
 /// that edge (or on its end, where it sits in the corner the edge makes with the next), if it
 /// is at most `reach` from it; vertices that never move are left alone. Every vertex bunched
 /// with the moved one moves with it, so no edge of the old position is left. The result is
-/// checked again, at most [`UNTANGLE_PASSES`] times.
+/// checked again, at most eight times.
 pub fn untangle(rings: &mut [Ring], tracks: &[Vec<Track>], reach: f64) {
     use crate::geometry::polygon::{bbox, crossing_pairs, segments_cross, EdgeRef};
     let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));

@@ -253,7 +253,7 @@ pub(crate) fn translated(r: &Region, d: Vec2) -> Region {
 const POLE_DEPTH: f64 = 0.9;
 
 /// A pole of a region nearest to `near`: of the centres of the circles inscribed in the
-/// triangles of its triangulation (holes respected), those at least [`POLE_DEPTH`] as wide as
+/// triangles of its triangulation (holes respected), those at least 90 % as wide as
 /// the widest, the nearest. A point well inside the region; `None` for a region with no area.
 pub fn pole(r: &Region, near: Point) -> Option<Point> {
     use crate::geometry::polygon::cross;
