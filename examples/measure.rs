@@ -2,14 +2,16 @@
 //! checking large inputs, where the report's corpus pairs are small.
 //!
 //! `cargo run --release --example measure -- A.svg B.svg [--points N] [--method M]
-//!  [--paths P] [--keyframes K]`
+//!  [--paths P] [--keyframes K] [--frames]`
+//!
+//! `--frames` prints the measures of every keyframe first.
 
 use svgmorph::quality::measure;
 use svgmorph::{input, Density, Method, Morph, Options, PathShape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: measure A.svg B.svg [--points N] [--method M] [--paths P] [--keyframes K]";
+    let usage = "usage: measure A.svg B.svg [--points N] [--method M] [--paths P] [--keyframes K] [--frames]";
     let value = |flag: &str| {
         args.iter()
             .position(|a| a == flag)
@@ -33,6 +35,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let keyframes: usize = value("--keyframes").map_or(Ok(30), |k| k.parse())?;
     let m = Morph::new(&a.region, &b.region, &options)?;
+    if args.iter().any(|a| a == "--frames") {
+        for f in svgmorph::quality::frames(&m, keyframes) {
+            println!(
+                "t {:.4}  crossings {}  core {:.4}  outside {:.4}  absorbed left {:.4}  grown {:.4}",
+                f.t, f.crossings, f.core_coverage, f.outside, f.absorbed_left, f.grown_so_far
+            );
+        }
+    }
     println!("{:#?}", measure(&m, keyframes));
     Ok(())
 }
