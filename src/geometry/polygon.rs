@@ -132,10 +132,24 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<(EdgeRef, EdgeRef)> {
 
 /// [`crossing_pairs`], the first `cap` found.
 pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
+    /// An edge as the sweep reads it: its box, its ends, and where it is in its ring's edge
+    /// list (to tell neighbours apart).
+    #[derive(Clone, Copy)]
+    struct Edge {
+        x0: f64,
+        x1: f64,
+        y0: f64,
+        y1: f64,
+        a: Point,
+        b: Point,
+        ring: u32,
+        k: u32,
+        n: u32,
+        from: u32,
+        to: u32,
+    }
     let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
-    // Each edge with its position in its ring's edge list (to tell neighbours apart) and the
-    // length of that list.
-    let mut edges: Vec<(Point, Point, EdgeRef, usize, usize)> = Vec::new();
+    let mut edges: Vec<Edge> = Vec::with_capacity(rings.iter().map(Vec::len).sum());
     for (ri, ring) in rings.iter().enumerate() {
         let kept = dedup_indices(ring, tol);
         let n = kept.len();
@@ -144,28 +158,42 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
         }
         for k in 0..n {
             let (from, to) = (kept[k], kept[(k + 1) % n]);
-            let e = EdgeRef { ring: ri, from, to };
-            edges.push((ring[from], ring[to], e, k, n));
+            let (a, b) = (ring[from], ring[to]);
+            edges.push(Edge {
+                x0: a.x.min(b.x),
+                x1: a.x.max(b.x),
+                y0: a.y.min(b.y),
+                y1: a.y.max(b.y),
+                a,
+                b,
+                ring: ri as u32,
+                k: k as u32,
+                n: n as u32,
+                from: from as u32,
+                to: to as u32,
+            });
         }
     }
-    edges.sort_by(|a, b| a.0.x.min(a.1.x).total_cmp(&b.0.x.min(b.1.x)));
+    edges.sort_unstable_by(|p, q| p.x0.total_cmp(&q.x0));
+    let as_ref = |e: &Edge| EdgeRef {
+        ring: e.ring as usize,
+        from: e.from as usize,
+        to: e.to as usize,
+    };
     let mut found = Vec::new();
-    for i in 0..edges.len() {
-        let (a1, a2, ea, ka, na) = edges[i];
-        let max_x = a1.x.max(a2.x);
-        for e in &edges[i + 1..] {
-            let (b1, b2, eb, kb, _) = *e;
-            if b1.x.min(b2.x) > max_x {
+    for (i, ea) in edges.iter().enumerate() {
+        for eb in &edges[i + 1..] {
+            if eb.x0 > ea.x1 {
                 break;
             }
-            if ea.ring == eb.ring && ((ka + 1) % na == kb || (kb + 1) % na == ka) {
+            if ea.y1 < eb.y0 || eb.y1 < ea.y0 {
                 continue;
             }
-            if a1.y.max(a2.y) < b1.y.min(b2.y) || b1.y.max(b2.y) < a1.y.min(a2.y) {
+            if ea.ring == eb.ring && ((ea.k + 1) % ea.n == eb.k || (eb.k + 1) % ea.n == ea.k) {
                 continue;
             }
-            if segments_cross_eps(a1, a2, b1, b2, tol) {
-                found.push((ea, eb));
+            if segments_cross_eps(ea.a, ea.b, eb.a, eb.b, tol) {
+                found.push((as_ref(ea), as_ref(eb)));
                 if found.len() >= cap {
                     return found;
                 }
