@@ -180,6 +180,21 @@ fn a_cut_never_runs_round_a_corner_of_the_core() {
 }
 
 #[test]
+fn a_part_round_a_whole_ring_of_the_core_never_leaves_it_bare() {
+    // In otter -> shrimp one absorbed part is attached round the whole outline of a piece of
+    // core. Perimeter along the boundary bunched all its vertices at v_I for an instant between
+    // the instants `auto` scores at, and the piece was bare (core coverage 0.936).
+    let pair = common::pairs()
+        .into_iter()
+        .find(|p| p.a.ends_with("otter.svg") && p.b.ends_with("shrimp.svg"))
+        .expect("otter -> shrimp is in pairs.json");
+    let (m, ..) = common::morph(&pair).unwrap();
+    let ts: Vec<f64> = (0..=400).map(|k| k as f64 / 400.0).collect();
+    let s = summarize(&m, &frames_at(&m, &ts));
+    assert!(s.min_core_coverage > 0.99, "{s:?}");
+}
+
+#[test]
 fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
     // The disc sits in the frame's hole: their centroids coincide and still do not overlap.
     let frame = vec![square_frame(10.0)];

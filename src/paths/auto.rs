@@ -57,6 +57,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
             Box::new(|| Some(midpoint::midpoint_on(part, &mm))),
         ],
     };
+    let instants = score_instants(&mm.levels);
     let mut best: Option<(f64, PartPaths)> = None;
     let mut scores = Vec::new();
     for make in candidates {
@@ -68,7 +69,12 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
         let s = if method == Method::Auto
             || (method == Method::Perimeter && shape == PathShape::Auto)
         {
-            score_below(&p, part, best.as_ref().map_or(f64::INFINITY, |b| b.0))
+            score_at(
+                &p,
+                part,
+                best.as_ref().map_or(f64::INFINITY, |b| b.0),
+                &instants,
+            )
         } else {
             f64::NAN
         };
@@ -134,9 +140,36 @@ fn thin(ring: &[Point]) -> Vec<Point> {
 /// that tangled cannot save it, and overlaying it would cost time quadratic in its size.
 const TANGLED: usize = 100;
 
+/// The instants of the part's own progress u a candidate is scored at: ten spread evenly, and
+/// the moment Perimeter's front passes v_I with the moment after it. There every vertex still
+/// on its way to C_in waits at v_I, and the outline runs straight across from v_I0 to v_I1: a
+/// part attached round a whole ring of the core (v_I0 = v_I1) leaves that ring bare then,
+/// briefly enough to fall between the ten.
+fn score_instants(levels: &[f64]) -> Vec<f64> {
+    let mut us: Vec<f64> = (0..10).map(|s| 0.05 + 0.1 * s as f64).collect();
+    let top = levels.iter().copied().fold(0.0f64, f64::max);
+    let bottom = levels.iter().copied().fold(0.0f64, f64::min);
+    if top - bottom > 0.0 {
+        let at = top / (top - bottom);
+        us.extend(
+            [at, (at + 0.01).min(1.0)]
+                .into_iter()
+                .filter(|&u| u > 0.0 && u < 1.0),
+        );
+        us.sort_by(f64::total_cmp);
+    }
+    us
+}
+
 /// [`score`], or a lower bound of it once that bound reaches `bound` (the candidate cannot win
 /// then), or once the crossings pass 100 (`TANGLED`).
 pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
+    let instants: Vec<f64> = (0..10).map(|s| 0.05 + 0.1 * s as f64).collect();
+    score_at(paths, part, bound, &instants)
+}
+
+/// [`score_below`] at the given instants of the part's progress (increasing).
+fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64 {
     let outline = part_ring(part);
     let area = signed_area(&outline).abs().max(1e-12);
     let region = vec![vec![thin(&outline)]];
@@ -148,8 +181,7 @@ pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     let mut cross = 0usize;
     let (mut worst_out, mut worst_back) = (0.0f64, 0.0f64);
     let mut last: Option<f64> = None;
-    for s in 0..10 {
-        let u = 0.05 + 0.1 * s as f64;
+    for &u in instants {
         let t = match paths.kind {
             PartKind::Absorbed => u,
             PartKind::Grown => 1.0 - u,
