@@ -174,7 +174,15 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
             });
         }
     }
-    edges.sort_unstable_by(|p, q| p.x0.total_cmp(&q.x0));
+    // Sorted by a key that orders like x0 and is small to move about (a NaN sorts to an end
+    // and crosses nothing); then the edges are put in that order once.
+    let mut keys: Vec<(u64, u32)> = edges
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (ordered_bits(e.x0), i as u32))
+        .collect();
+    keys.sort_unstable();
+    let edges: Vec<Edge> = keys.iter().map(|&(_, i)| edges[i as usize]).collect();
     let as_ref = |e: &Edge| EdgeRef {
         ring: e.ring as usize,
         from: e.from as usize,
@@ -201,6 +209,16 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
         }
     }
     found
+}
+
+/// The bits of `x` as an integer that orders like `x` (for finite values).
+fn ordered_bits(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 0 {
+        b | 1 << 63
+    } else {
+        !b
+    }
 }
 
 /// The indices of the points [`dedup_ring`] keeps.
