@@ -100,7 +100,8 @@ pub fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
 
 /// Number of pairs of edges of the rings that cross each other (a ring with itself included).
 ///
-/// Edges are compared in a sweep over x, so the cost is close to linear for well-spread rings.
+/// Edges are compared in a sweep along one axis, so the cost is close to linear for well-spread
+/// rings.
 pub fn crossings(rings: &[Ring]) -> usize {
     crossing_pairs(rings).len()
 }
@@ -132,8 +133,8 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<(EdgeRef, EdgeRef)> {
 
 /// [`crossing_pairs`], the first `cap` found.
 pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
-    /// An edge as the sweep reads it: its box, its ends, and where it is in its ring's edge
-    /// list (to tell neighbours apart).
+    /// An edge as the sweep reads it: its box in the sweep's axes ([`sweep_axes`]), its ends,
+    /// and where it is in its ring's edge list (to tell neighbours apart).
     #[derive(Clone, Copy)]
     struct Edge {
         x0: f64,
@@ -159,11 +160,12 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
         for k in 0..n {
             let (from, to) = (kept[k], kept[(k + 1) % n]);
             let (a, b) = (ring[from], ring[to]);
+            let (ua, ub) = (sweep_axes(a), sweep_axes(b));
             edges.push(Edge {
-                x0: a.x.min(b.x),
-                x1: a.x.max(b.x),
-                y0: a.y.min(b.y),
-                y1: a.y.max(b.y),
+                x0: ua.x.min(ub.x),
+                x1: ua.x.max(ub.x),
+                y0: ua.y.min(ub.y),
+                y1: ua.y.max(ub.y),
                 a,
                 b,
                 ring: ri as u32,
@@ -209,6 +211,15 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
         }
     }
     found
+}
+
+/// A point in the sweep's own axes, turned by about 29° from the drawing's: drawings are full
+/// of vertical and horizontal runs, and a sweep along x would compare every edge of a vertical
+/// run with every other.
+fn sweep_axes(p: Point) -> Point {
+    const COS: f64 = 0.877_582_561_890_372_8; // cos 0.5
+    const SIN: f64 = 0.479_425_538_604_203; // sin 0.5
+    Point::new(p.x * COS + p.y * SIN, p.y * COS - p.x * SIN)
 }
 
 /// The bits of `x` as an integer that orders like `x` (for finite values).
