@@ -9,6 +9,8 @@ use super::Point;
 use std::collections::{BinaryHeap, VecDeque};
 
 const NONE: usize = usize::MAX;
+/// The source of a shortest-path tree, as a vertex id.
+const SOURCE: usize = usize::MAX - 1;
 
 /// Why two triangles have no sleeve.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -232,6 +234,165 @@ impl Triangulation {
         }
         path.dedup();
         Some(path)
+    }
+
+    /// The shortest paths inside the polygon from `p`, a point in triangle `tp` (see
+    /// [`Self::locate`]), to every vertex, each arriving by the vertex's own triangles (as
+    /// [`Self::shortest_path_to_vertex`]); `None` for a vertex in another piece of a ring that
+    /// pinches.
+    ///
+    /// One depth-first walk of the dual tree from `tp` carries the funnel of Lee and Preparata
+    /// (1984) through every triangle: the third corner of each is joined to the funnel vertex
+    /// it sees past (found by bisection), and the funnel splits in two there for the two edges
+    /// beyond. The funnel lives in one array, and each split writes one entry that is put back
+    /// when its side is done, so the walk costs O(n log n) for all vertices together, not a
+    /// sleeve per vertex.
+    pub fn shortest_paths_from(&self, p: Point, tp: usize) -> Vec<Option<Vec<Point>>> {
+        let parent = self.shortest_path_tree(p, tp);
+        let at = |id: usize| if id == SOURCE { p } else { self.pts[id] };
+        let walk = |v: usize| -> Option<Vec<Point>> {
+            let mut path = vec![self.pts[v]];
+            let mut i = v;
+            for _ in 0..=self.pts.len() {
+                let up = parent[i];
+                if up == NONE {
+                    return None;
+                }
+                path.push(at(up));
+                if up == SOURCE {
+                    path.reverse();
+                    path.dedup();
+                    return Some(path);
+                }
+                i = up;
+            }
+            None
+        };
+        (0..self.pts.len())
+            .map(|v| {
+                let (v_in, post) = self.anchor(v, v)?;
+                let mut path = walk(v_in)?;
+                if v_in != v {
+                    path.extend(post.into_iter().rev().skip(1));
+                    path.push(self.pts[v]);
+                    path.dedup();
+                }
+                Some(path)
+            })
+            .collect()
+    }
+
+    /// Each vertex's predecessor on its shortest path from `p` in triangle `tp`: a vertex,
+    /// [`SOURCE`] for `p` itself, or [`NONE`] where unreached.
+    fn shortest_path_tree(&self, p: Point, tp: usize) -> Vec<usize> {
+        /// A step of the walk. The funnel is F[lo..=hi]: its left end (of the portal it
+        /// crosses) at lo, its right end at hi, its apex at `apex`.
+        enum Task {
+            Enter {
+                tri: usize,
+                lo: usize,
+                apex: usize,
+                hi: usize,
+            },
+            /// Write vertex `id` at F[at], then enter.
+            Write {
+                at: usize,
+                id: usize,
+                tri: usize,
+                lo: usize,
+                apex: usize,
+                hi: usize,
+            },
+            /// Put back F[at].
+            Restore { at: usize, old: usize },
+        }
+        let mut parent = vec![NONE; self.pts.len()];
+        let pos = |id: usize| if id == SOURCE { p } else { self.pts[id] };
+        // The funnel grows by at most one entry at either end per triangle entered.
+        let mid = self.tris.len() + 2;
+        let mut f = vec![NONE; 2 * mid + 3];
+        let t0 = self.tris[tp];
+        for &v in &t0 {
+            parent[v] = SOURCE;
+        }
+        let mut entered = vec![false; self.tris.len()];
+        entered[tp] = true;
+        for e in 0..3 {
+            let first = self.nbr[tp][e];
+            if first == NONE {
+                continue;
+            }
+            // Leaving through t[e] → t[e+1]: t[e] is on the right, t[e+1] on the left.
+            f[mid - 1] = t0[(e + 1) % 3];
+            f[mid] = SOURCE;
+            f[mid + 1] = t0[e];
+            let mut stack = vec![Task::Enter {
+                tri: first,
+                lo: mid - 1,
+                apex: mid,
+                hi: mid + 1,
+            }];
+            while let Some(task) = stack.pop() {
+                match task {
+                    Task::Restore { at, old } => f[at] = old,
+                    Task::Write {
+                        at,
+                        id,
+                        tri,
+                        lo,
+                        apex,
+                        hi,
+                    } => {
+                        stack.push(Task::Restore { at, old: f[at] });
+                        f[at] = id;
+                        stack.push(Task::Enter { tri, lo, apex, hi });
+                    }
+                    Task::Enter { tri, lo, apex, hi } => {
+                        // Each triangle once: the dual graph of a ring that touches itself
+                        // need not be a tree.
+                        if std::mem::replace(&mut entered[tri], true) {
+                            continue;
+                        }
+                        let (l, r) = (f[lo], f[hi]);
+                        let t = self.tris[tri];
+                        // Entered through l → r, so the corners run l, r, c.
+                        let Some(k) = (0..3).find(|&k| t[k] == l && t[(k + 1) % 3] == r) else {
+                            continue;
+                        };
+                        let c = t[(k + 2) % 3];
+                        let at = tangent(&f, lo, apex, hi, self.pts[c], &pos);
+                        if parent[c] == NONE {
+                            parent[c] = f[at];
+                        }
+                        // Out through r → c (portal c left, r right), after out through c → l
+                        // (portal l left, c right).
+                        let (through_rc, through_cl) =
+                            (self.nbr[tri][(k + 1) % 3], self.nbr[tri][(k + 2) % 3]);
+                        if through_rc != NONE {
+                            stack.push(Task::Write {
+                                at: at - 1,
+                                id: c,
+                                tri: through_rc,
+                                lo: at - 1,
+                                apex: apex.max(at),
+                                hi,
+                            });
+                        }
+                        if through_cl != NONE {
+                            stack.push(Task::Write {
+                                at: at + 1,
+                                id: c,
+                                tri: through_cl,
+                                lo,
+                                apex: apex.min(at),
+                                hi: at + 1,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        parent
     }
 
     /// The triangles, as their corner points (counter-clockwise).
@@ -517,6 +678,49 @@ impl Ord for Node {
 
 /// The simple stupid funnel over portals given as (left, right); the first and last portals
 /// are the degenerate start and end points.
+/// The funnel vertex F[at] that point `c` beyond the funnel's portal is reached through: past
+/// the left chain's edges F[j+1] → F[j] that `c` lies left of, or the right chain's edges
+/// F[j] → F[j+1] that it lies right of, or else the apex. Along each chain from the apex, the
+/// edges `c` lies beyond come first, so each chain is bisected.
+fn tangent(
+    f: &[usize],
+    lo: usize,
+    apex: usize,
+    hi: usize,
+    c: Point,
+    pos: &impl Fn(usize) -> Point,
+) -> usize {
+    let beyond_left = |j: usize| cross(pos(f[j + 1]), pos(f[j]), c) > 0.0;
+    let beyond_right = |j: usize| cross(pos(f[j]), pos(f[j + 1]), c) < 0.0;
+    if apex > lo && beyond_left(apex - 1) {
+        // The first j in lo..apex from which every edge up to the apex is passed.
+        let (mut a, mut b) = (lo, apex - 1);
+        while a < b {
+            let m = (a + b) / 2;
+            if beyond_left(m) {
+                b = m;
+            } else {
+                a = m + 1;
+            }
+        }
+        return a;
+    }
+    if apex < hi && beyond_right(apex) {
+        // The last j in apex..hi up to which every edge is passed; c hangs off its far end.
+        let (mut a, mut b) = (apex, hi - 1);
+        while a < b {
+            let m = (a + b).div_ceil(2);
+            if beyond_right(m) {
+                a = m;
+            } else {
+                b = m - 1;
+            }
+        }
+        return a + 1;
+    }
+    apex
+}
+
 fn string_pull(portals: &[(Point, Point)]) -> Vec<Point> {
     let mut path = vec![portals[0].0];
     let (mut apex, mut left, mut right) = (portals[0].0, portals[0].0, portals[0].1);
@@ -616,6 +820,80 @@ mod tests {
                 Point::new(3.0, 3.0)
             ]
         );
+    }
+
+    /// A spiral band (counter-clockwise), `turns` turns of `n` steps each, and a square frame
+    /// slit open from its hole to its outline: shapes whose shortest paths bend many times.
+    fn bendy_shapes() -> Vec<Vec<Point>> {
+        let (turns, n) = (2.5f64, 60usize);
+        let steps = (turns * n as f64) as usize;
+        let arm = |r0: f64| -> Vec<Point> {
+            (0..=steps)
+                .map(|i| {
+                    let a = i as f64 / n as f64 * std::f64::consts::TAU;
+                    let r = r0 + 3.0 * a;
+                    Point::new(r * a.cos(), r * a.sin())
+                })
+                .collect()
+        };
+        let mut spiral = arm(12.0);
+        spiral.extend(arm(6.0).into_iter().rev());
+        if signed_area(&spiral) < 0.0 {
+            spiral.reverse();
+        }
+        // The frame's ring: outline, across the slit, the hole backwards, back across.
+        let mut frame = Vec::new();
+        for i in 0..40 {
+            frame.push(Point::new(i as f64 * 5.0, 0.0));
+        }
+        for i in 0..40 {
+            frame.push(Point::new(200.0, i as f64 * 5.0));
+        }
+        for i in 0..40 {
+            frame.push(Point::new(200.0 - i as f64 * 5.0, 200.0));
+        }
+        for i in 0..=40 {
+            frame.push(Point::new(0.0, 200.0 - i as f64 * 5.0));
+        }
+        for i in 0..32 {
+            frame.push(Point::new(20.0, 20.0 + i as f64 * 5.0));
+        }
+        for i in 0..32 {
+            frame.push(Point::new(20.0 + i as f64 * 5.0, 180.0));
+        }
+        for i in 0..32 {
+            frame.push(Point::new(180.0, 180.0 - i as f64 * 5.0));
+        }
+        for i in 0..=32 {
+            frame.push(Point::new(180.0 - i as f64 * 5.0, 20.0));
+        }
+        frame.push(Point::new(10.0, 10.0));
+        vec![spiral, frame, u_shape()]
+    }
+
+    #[test]
+    fn the_shortest_path_tree_gives_every_vertex_its_shortest_path() {
+        for ring in bendy_shapes() {
+            let t = Triangulation::new(&ring).expect("triangulates");
+            let p = t
+                .triangles()
+                .next()
+                .map(|[a, b, c]| Point::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0));
+            let p = p.unwrap();
+            let tp = t.locate(p).unwrap();
+            let all = t.shortest_paths_from(p, tp);
+            for (v, got) in all.iter().enumerate() {
+                let want = t.shortest_path_to_vertex(p, tp, v).unwrap();
+                let got = got.as_ref().expect("every vertex is reached");
+                assert_eq!(got.first(), Some(&p));
+                assert_eq!(got.last(), Some(&ring[v]));
+                let (lg, lw) = (chain_length(got), chain_length(&want));
+                assert!(
+                    (lg - lw).abs() <= 1e-9 * lw.max(1.0),
+                    "vertex {v}: {lg} vs {lw}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -31,16 +31,17 @@ impl IslandPaths {
             .as_ref()
             .and_then(|t| far_from_slits(t, ring).or_else(|| t.pole()))
             .unwrap_or_else(|| centroid(ring));
-        // Paths to each vertex by its own triangles: the two passes along a slit are reached
-        // from their own sides.
-        let at_pole = tri.as_ref().and_then(|t| t.locate(pole));
+        // Paths to each vertex by its own triangles (the two passes along a slit are reached
+        // from their own sides), all from one shortest-path tree.
+        let mut tree = tri
+            .as_ref()
+            .and_then(|t| Some(t.shortest_paths_from(pole, t.locate(pole)?)));
         let walks: Vec<Vec<Point>> = ring
             .iter()
             .enumerate()
             .map(|(i, &v)| {
-                tri.as_ref()
-                    .zip(at_pole)
-                    .and_then(|(t, tp)| t.shortest_path_to_vertex(pole, tp, i))
+                tree.as_mut()
+                    .and_then(|paths| paths[i].take())
                     .filter(|w| w.len() >= 2)
                     .unwrap_or_else(|| vec![pole, v])
             })
