@@ -195,6 +195,23 @@ fn a_part_round_a_whole_ring_of_the_core_never_leaves_it_bare() {
 }
 
 #[test]
+fn a_part_round_the_core_is_scored_as_it_is_drawn() {
+    // resvg's clip-path-with-transform draws a large tilted square (its clip path ignored)
+    // round the disc. Taut Perimeter paths fold hairlines along the disc that the frames'
+    // untangling removes; scored with them left in, they lost to Projection, which let the
+    // whole disc go bare (core coverage 0.035).
+    let a = corpus("resvg-tests/masking/clipPath/clip-path-with-transform.svg");
+    let mut b = svgmorph::input::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/disc.svg"),
+    )
+    .unwrap();
+    let a = svgmorph::input::load(&a).unwrap();
+    svgmorph::input::place(&a, &mut b);
+    let s = measured(&a.region, &b.region);
+    assert!(s.min_core_coverage > 0.95, "{s:?}");
+}
+
+#[test]
 fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
     // The disc sits in the frame's hole: their centroids coincide and still do not overlap.
     let frame = vec![square_frame(10.0)];
@@ -212,6 +229,10 @@ fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
         ..Default::default()
     };
     assert!(svgmorph::Morph::new(&frame, &disc, &strict).is_err());
+}
+
+fn corpus(path: &str) -> std::path::PathBuf {
+    common::corpus().join(path)
 }
 
 /// The measures of the morph of `a` into `b` over 21 keyframes, checked for one command

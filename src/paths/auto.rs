@@ -2,16 +2,19 @@
 //!
 //! `auto` builds every candidate for a part — Perimeter with taut and with boundary paths,
 //! Projection in the variant of the paper's side test, and Midpoint — and keeps the one with the
-//! lowest [`score`]: the part's moving stretch (what is drawn of it) is sampled at ten instants
-//! and each crossing counts one, while the largest share of the part's area that the outline leaves (a bite into the core
-//! or a bulge out of A ∪ B) and the largest step backwards of its growth count ten times their
-//! size. Ties go to the earlier candidate in that order, so the choice is deterministic.
+//! lowest [`score`]: the part's moving stretch (what is drawn of it, its hairline crossings
+//! untangled as the morph's frames are) is sampled at ten instants, and where Perimeter's front
+//! passes v_I, and each crossing counts one, while the largest share of the part's area that
+//! the outline leaves (a bite into the core or a bulge out of A ∪ B) and the largest step
+//! backwards of its growth count ten times their size. Ties go to the earlier candidate in that
+//! order, so the choice is deterministic.
 
 use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
-use crate::geometry::polygon::{open_crossings_up_to, signed_area};
+use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
 use crate::geometry::Point;
+use crate::merge::{untangle, Track};
 use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
 
@@ -116,9 +119,9 @@ fn ends_trace_the_part(paths: &PartPaths, part: &Part, area: f64) -> bool {
         })
 }
 
-/// A part's score: crossings of its moving stretch at ten instants, plus ten times the largest share
-/// of its area that the outline leaves, plus ten times the largest step backwards of its
-/// growth. Lower is better; 0 is a simple outline that stays inside and grows monotonically.
+/// A part's score: crossings of its moving stretch at ten instants (after untangling), plus ten
+/// times the largest share of its area that the outline leaves, plus ten times the largest
+/// step backwards of its growth. Lower is better; 0 is a simple outline that stays inside and grows monotonically.
 pub fn score(paths: &PartPaths, part: &Part) -> f64 {
     score_below(paths, part, f64::INFINITY)
 }
@@ -178,6 +181,9 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         .rev()
         .copied()
         .collect();
+    // The spacing the part was resampled at, about.
+    let spacing = chain_length(&part.c_out) / (part.c_out.len().max(2) - 1) as f64;
+    let reach = crate::morph::UNTANGLE_REACH * spacing;
     let mut cross = 0usize;
     let (mut worst_out, mut worst_back) = (0.0f64, 0.0f64);
     let mut last: Option<f64> = None;
@@ -187,12 +193,29 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
             PartKind::Grown => 1.0 - u,
         };
         let mut ring = paths.section_at(t);
+        let moving = ring.len();
+        ring.extend(&back);
+        // As the morph draws it: hairline crossings untangled (see `merge::untangle`), the
+        // moving stretch's vertices free to move, v_I0, v_I1 and C_in fixed.
+        let tracks: Vec<Track> = (0..ring.len())
+            .map(|index| {
+                if index > 0 && index + 1 < moving {
+                    Track::Moving { part: 0, index }
+                } else {
+                    Track::Fixed(ring[index])
+                }
+            })
+            .collect();
+        untangle(
+            std::slice::from_mut(&mut ring),
+            std::slice::from_ref(&tracks),
+            reach,
+        );
         // Crossings of the moving stretch itself, the part of the outline that is drawn. A
         // front that dips into the core (or bulges out) shows in the areas below; counting
         // crossings with C_in too would count every vertex that slides along C_in and cuts
         // one of its corners, which at fine spacing is most of them.
-        cross += open_crossings_up_to(&ring, TANGLED + 1);
-        ring.extend(&back);
+        cross += open_crossings_up_to(&ring[..moving], TANGLED + 1);
         if cross as f64 >= bound || cross > TANGLED {
             return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
         }
