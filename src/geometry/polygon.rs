@@ -332,24 +332,27 @@ fn chain_crossings(full: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, u
 
 /// The crossing edge pairs of a chain without repeated vertices.
 fn runs_crossings(chain: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, usize)>> {
+    // Swept in the turned axes of [`sweep_axes`] (vertical runs would make it quadratic).
+    let turned: Vec<Point> = chain.iter().map(|&p| sweep_axes(p)).collect();
     let mut edges: Vec<usize> = (0..chain.len().saturating_sub(1)).collect();
-    let lo = |k: usize| chain[k].x.min(chain[k + 1].x);
-    edges.sort_by(|&a, &b| lo(a).total_cmp(&lo(b)));
+    let lo = |k: usize| turned[k].x.min(turned[k + 1].x);
+    edges.sort_unstable_by(|&a, &b| lo(a).total_cmp(&lo(b)));
     let mut found = Vec::new();
     for (n, &a) in edges.iter().enumerate() {
-        let (a1, a2) = (chain[a], chain[a + 1]);
+        let (a1, a2) = (turned[a], turned[a + 1]);
         let hi = a1.x.max(a2.x);
         for &b in &edges[n + 1..] {
             if lo(b) > hi {
                 break;
             }
-            let (b1, b2) = (chain[b], chain[b + 1]);
+            let (b1, b2) = (turned[b], turned[b + 1]);
             if a.abs_diff(b) < 2
                 || a1.y.max(a2.y) < b1.y.min(b2.y)
                 || b1.y.max(b2.y) < a1.y.min(a2.y)
             {
                 continue;
             }
+            let (a1, a2, b1, b2) = (chain[a], chain[a + 1], chain[b], chain[b + 1]);
             if segments_cross_eps(a1, a2, b1, b2, tol) {
                 found.push((a.min(b), a.max(b)));
                 if found.len() > cap {
