@@ -1,9 +1,10 @@
 //! The quality measures over resvg's test files, each morphed into a disc (as
 //! `tests/robustness.rs` pairs them): shapes the corpus pairs were not tuned on.
 //!
-//! `cargo run --release --example resvg_quality -- [KEYFRAMES] [--list]`
+//! `cargo run --release --example resvg_quality -- [KEYFRAMES] [--list] [--pairs DIR]`
 //!
-//! Prints how many morph, how many of those have a self-crossing keyframe, let the core
+//! With `--pairs DIR`, every ordered pair of the SVG files in DIR instead (for example the
+//! corpus's icon folders, far more pairs than pairs.json names). Prints how many morph, how many of those have a self-crossing keyframe, let the core
 //! coverage fall under 0.99 or leave more than 1 % of the area outside A ∪ B, and with `--list`
 //! the files behind each count.
 
@@ -31,29 +32,64 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let list = args.iter().any(|a| a == "--list");
     let keyframes: usize = args
         .iter()
-        .find(|a| !a.starts_with("--"))
-        .map_or(Ok(10), |a| a.parse())?;
+        .enumerate()
+        .find(|&(i, a)| !a.starts_with("--") && (i == 0 || args[i - 1] != "--pairs"))
+        .map_or(Ok(10), |(_, a)| a.parse())?;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let disc = input::load(&root.join("tests/data/disc.svg"))?;
+    let pairs_dir = args
+        .iter()
+        .position(|a| a == "--pairs")
+        .and_then(|i| args.get(i + 1));
     let mut files = Vec::new();
-    svg_files(&root.join("../shared/corpus/resvg-tests"), &mut files);
-    files.sort();
-    let results: Vec<(PathBuf, Option<svgmorph::quality::Measures>)> = files
+    // Each job: the source file, and the destination file.
+    let jobs: Vec<(PathBuf, PathBuf)> = match pairs_dir {
+        Some(dir) => {
+            svg_files(Path::new(dir), &mut files);
+            files.sort();
+            files
+                .iter()
+                .flat_map(|a| {
+                    files
+                        .iter()
+                        .filter(move |b| *b != a)
+                        .map(move |b| (a.clone(), b.clone()))
+                })
+                .collect()
+        }
+        None => {
+            svg_files(&root.join("../shared/corpus/resvg-tests"), &mut files);
+            files.sort();
+            let disc = root.join("tests/data/disc.svg");
+            files.iter().map(|f| (f.clone(), disc.clone())).collect()
+        }
+    };
+    type Outcome = Result<svgmorph::quality::Measures, String>;
+    let results: Vec<(PathBuf, Outcome)> = jobs
         .par_iter()
-        .map(|f| {
-            let m = (|| {
-                let a = input::load(f).ok()?;
-                let mut b = disc.clone();
+        .map(|(fa, fb)| {
+            let m = (|| -> svgmorph::Result<svgmorph::quality::Measures> {
+                let a = input::load(fa)?;
+                let mut b = input::load(fb)?;
                 input::place(&a, &mut b);
-                let m = Morph::new(&a.region, &b.region, &Options::default()).ok()?;
-                Some(measure(&m, keyframes))
-            })();
-            (f.clone(), m)
+                let m = Morph::new(&a.region, &b.region, &Options::default())?;
+                Ok(measure(&m, keyframes))
+            })()
+            .map_err(|e| e.to_string());
+            let name = if pairs_dir.is_some() {
+                PathBuf::from(format!(
+                    "{} -> {}",
+                    fa.file_name().unwrap_or_default().to_string_lossy(),
+                    fb.file_name().unwrap_or_default().to_string_lossy()
+                ))
+            } else {
+                fa.clone()
+            };
+            (name, m)
         })
         .collect();
     let morphed: Vec<_> = results
         .iter()
-        .filter_map(|(f, m)| m.as_ref().map(|m| (f, m)))
+        .filter_map(|(f, m)| m.as_ref().ok().map(|m| (f, m)))
         .collect();
     type Test = Box<dyn Fn(&svgmorph::quality::Measures) -> bool>;
     let rows: [(&str, Test); 3] = [
@@ -68,8 +104,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("over 1 % outside A ∪ B", Box::new(|m| m.max_outside > 0.01)),
     ];
     println!(
-        "{} files, {} morph ({} keyframes each)",
-        files.len(),
+        "{} {}, {} morph ({} keyframes each)",
+        jobs.len(),
+        if pairs_dir.is_some() {
+            "pairs"
+        } else {
+            "files"
+        },
         morphed.len(),
         keyframes
     );
@@ -85,6 +126,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     m.frames,
                     m.min_core_coverage,
                     m.max_outside
+                );
+            }
+        }
+    }
+    if list {
+        println!("refused:");
+        for (f, m) in &results {
+            if let Err(e) = m {
+                println!(
+                    "        {}: {e}",
+                    f.strip_prefix(&root).unwrap_or(f).display()
                 );
             }
         }

@@ -218,10 +218,13 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         };
         let ring = if shape.len() == 1 {
             Some(shape[0].clone())
-        } else if shape[1..].iter().any(touches) {
+        } else if shape[1..].iter().any(touches)
+            || outside_stretches(&shape[0], &core_edges).len() > 1
+        {
             // A part attached along a hole of its own (round a piece of the core, or beside
             // one): its holes are joined to its outline by slits, which makes each stretch of
-            // core along a hole one more stretch to cut apart.
+            // core along a hole one more stretch to cut apart. A part with holes attached
+            // along several stretches of its outline is opened the same way, to be cut apart.
             slit_open(&shape[0], &shape[1..], &core_edges)
         } else {
             None
@@ -235,6 +238,22 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             None => pieces.push((kind, shape.clone())),
         }
     }
+    // A piece bounded by the core all round, by more than one of its rings (a gap closed off
+    // between components of the core that touch): no stretch of it moves with a core ring.
+    // It grows from, or shrinks to, a point inside it, as an island.
+    let ring_of: HashMap<(Key, Key), usize> = core_rings
+        .iter()
+        .enumerate()
+        .flat_map(|(k, r)| (0..r.len()).map(move |i| (edge_key(r[i], r[(i + 1) % r.len()]), k)))
+        .collect();
+    let closed_off = |shape: &Vec<Ring>| {
+        let r = &shape[0];
+        let rings: HashSet<usize> = (0..r.len())
+            .filter_map(|i| ring_of.get(&edge_key(r[i], r[(i + 1) % r.len()])).copied())
+            .collect();
+        shape.len() == 1 && outside_stretches(r, &core_edges).is_empty() && rings.len() > 1
+    };
+    let (gaps, pieces): (Vec<_>, Vec<_>) = pieces.into_iter().partition(|(_, s)| closed_off(s));
     let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
     // Every edge of every part outline (holes included), by owner.
     let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
@@ -367,6 +386,14 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             }
         }
         layout.rings.push(Outline::Core(runs));
+    }
+    for (kind, shape) in gaps {
+        layout.islands.push(Island {
+            kind,
+            ring: shape[0].clone(),
+            present_at_start: kind == PartKind::Absorbed,
+        });
+        layout.rings.push(Outline::Island(layout.islands.len() - 1));
     }
     for (i, &(kind, shape)) in all.iter().enumerate() {
         match used[i] {

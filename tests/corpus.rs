@@ -211,6 +211,76 @@ fn a_part_round_the_core_is_scored_as_it_is_drawn() {
     assert!(s.min_core_coverage > 0.95, "{s:?}");
 }
 
+/// The morph of two corpus files, placed as the command line places them.
+fn morph_files(a: &str, b: &str) -> svgmorph::Result<svgmorph::Morph> {
+    let a = svgmorph::input::load(&corpus(a))?;
+    let mut b = svgmorph::input::load(&corpus(b))?;
+    svgmorph::input::place(&a, &mut b);
+    svgmorph::Morph::new(&a.region, &b.region, &svgmorph::Options::default())
+}
+
+#[test]
+fn a_part_with_holes_attached_along_several_stretches_is_cut_apart() {
+    // cat -> droplet: a part with a hole of its own, attached along two stretches of its
+    // outline, was left whole ("attached along 2 separate stretches").
+    let m = morph_files("fontawesome/cat.svg", "fontawesome/droplet.svg").unwrap();
+    let s = summarize(&m, &frames_at(&m, &instants()));
+    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    assert_eq!(s.self_intersecting, 0, "{s:?}");
+    assert!(s.min_core_coverage > 0.99, "{s:?}");
+}
+
+#[test]
+fn a_gap_closed_off_between_pieces_of_core_grows_as_an_island() {
+    // plus -> fish: a piece of A - K bounded all round by two components of the core that
+    // touch. No stretch of it belongs to one core ring; it shrinks to a point inside it.
+    let m = morph_files("fontawesome/plus.svg", "fontawesome/fish.svg").unwrap();
+    let s = summarize(&m, &frames_at(&m, &instants()));
+    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
+    assert_eq!(s.self_intersecting, 0, "{s:?}");
+    assert!(s.min_core_coverage > 0.99, "{s:?}");
+}
+
+#[test]
+fn nearly_every_ordered_pair_of_the_font_awesome_icons_morphs() {
+    // Far more pairs than pairs.json names: 702. Each morphs with exact ends, one command
+    // structure and no crossing half way, or fails with a one-line message; 692 morph now
+    // (the rest: parts still attached along several stretches, parts round a piece of core,
+    // and two refused by the end-frame guard).
+    let dir = corpus("fontawesome");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "svg"))
+        .collect();
+    files.sort();
+    let name =
+        |p: &std::path::Path| format!("fontawesome/{}", p.file_name().unwrap().to_string_lossy());
+    let (mut morphed, mut refused) = (0, 0);
+    for a in &files {
+        for b in files.iter().filter(|b| *b != a) {
+            match morph_files(&name(a), &name(b)) {
+                Ok(m) => {
+                    let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
+                    let pair = format!("{} -> {}", name(a), name(b));
+                    assert!(s.constant_structure, "{pair}");
+                    assert!(s.start_error < 0.01 && s.end_error < 0.01, "{pair}: {s:?}");
+                    assert_eq!(s.self_intersecting, 0, "{pair}: {s:?}");
+                    morphed += 1;
+                }
+                Err(e) => {
+                    let msg = e.to_string();
+                    assert!(!msg.is_empty() && !msg.contains('\n'), "{msg:?}");
+                    refused += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(morphed + refused, 702, "the Font Awesome folder changed");
+    assert!(morphed >= 692, "{morphed} of 702 morph");
+}
+
 #[test]
 fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
     // The disc sits in the frame's hole: their centroids coincide and still do not overlap.
