@@ -786,6 +786,10 @@ fn zero_cut(
     None
 }
 
+/// How many more candidate slits [`slit_open`] tries, shortest first, when the eight shortest
+/// are all blocked.
+const SLIT_TRIES: usize = 512;
+
 /// Joins each hole to a closed outline by a slit: the shortest segment between a vertex of
 /// the hole and a vertex of the outline that crosses no edge of either, or of the other holes
 /// (of the eight shortest candidates), between vertices off the core where there are some. The
@@ -828,15 +832,44 @@ fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -
         if take == 0 {
             return None;
         }
-        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
-        pairs.truncate(take);
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
         let clear = |a: Point, b: Point| {
             std::iter::once(&ring)
                 .chain(holes[k..].iter())
                 .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
         };
-        let &(_, i, j) = pairs.iter().find(|&&(_, i, j)| clear(ring[i], h[j]))?;
+        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
+        let mut nearest = pairs[..take].to_vec();
+        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // Where the eight shortest are all blocked (a hole deep in a bay of the outline), the
+        // next shortest, up to a few hundred.
+        let found = nearest
+            .iter()
+            .find(|&&(_, i, j)| clear(ring[i], h[j]))
+            .copied()
+            .or_else(|| {
+                pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+                pairs
+                    .iter()
+                    .skip(take)
+                    .take(SLIT_TRIES)
+                    .find(|&&(_, i, j)| clear(ring[i], h[j]))
+                    .copied()
+            });
+        // And where every slit between vertices off the core is blocked, any vertices.
+        let found = found.or_else(|| {
+            if !(need_i || need_j) {
+                return None;
+            }
+            let mut all: Vec<(f64, usize, usize)> = (0..ring.len())
+                .flat_map(|i| (0..h.len()).map(move |j| (i, j)))
+                .map(|(i, j)| (ring[i].distance_squared(h[j]), i, j))
+                .collect();
+            all.sort_by(|a, b| a.0.total_cmp(&b.0));
+            all.into_iter()
+                .take(SLIT_TRIES)
+                .find(|&(_, i, j)| clear(ring[i], h[j]))
+        });
+        let (_, i, j) = found?;
         let mut out = ring[..=i].to_vec();
         out.extend((0..=h.len()).map(|m| h[(j + m) % h.len()]));
         out.extend_from_slice(&ring[i..]);
