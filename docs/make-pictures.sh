@@ -26,4 +26,6 @@ cargo run --release --quiet --example filmstrip -- docs/real-world.png \
   $C/fontawesome/heart.svg $C/fontawesome/heart-pulse.svg \
   $C/phosphor/butterfly-fill.svg $C/phosphor/alien-fill.svg \
   $C/phosphor/hand-fist-fill.svg $C/phosphor/hand-fill.svg \
+  $C/fontawesome/hand-fist.svg $C/fontawesome/hand.svg \
+  $C/fontawesome/plus.svg $C/fontawesome/fish.svg \
   $C/synthetic/square.svg $C/synthetic/disc-big.svg
