@@ -219,11 +219,10 @@ fn morph_files(a: &str, b: &str) -> svgmorph::Result<svgmorph::Morph> {
     svgmorph::Morph::new(&a.region, &b.region, &svgmorph::Options::default())
 }
 
-#[test]
-fn a_part_with_holes_attached_along_several_stretches_is_cut_apart() {
-    // cat -> droplet: a part with a hole of its own, attached along two stretches of its
-    // outline, was left whole ("attached along 2 separate stretches").
-    let m = morph_files("fontawesome/cat.svg", "fontawesome/droplet.svg").unwrap();
+/// Asserts that two corpus files morph with exact ends, no self-crossing keyframe and the
+/// core kept, over the default keyframes and a fine sampling.
+fn morphs_well(a: &str, b: &str) {
+    let m = morph_files(a, b).unwrap_or_else(|e| panic!("{a} -> {b}: {e}"));
     let s = summarize(&m, &frames_at(&m, &instants()));
     assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
     assert_eq!(s.self_intersecting, 0, "{s:?}");
@@ -231,14 +230,17 @@ fn a_part_with_holes_attached_along_several_stretches_is_cut_apart() {
 }
 
 #[test]
+fn a_part_with_holes_attached_along_several_stretches_is_cut_apart() {
+    // cat -> droplet: a part with a hole of its own, attached along two stretches of its
+    // outline, was left whole ("attached along 2 separate stretches").
+    morphs_well("fontawesome/cat.svg", "fontawesome/droplet.svg");
+}
+
+#[test]
 fn a_gap_closed_off_between_pieces_of_core_grows_as_an_island() {
     // plus -> fish: a piece of A - K bounded all round by two components of the core that
     // touch. No stretch of it belongs to one core ring; it shrinks to a point inside it.
-    let m = morph_files("fontawesome/plus.svg", "fontawesome/fish.svg").unwrap();
-    let s = summarize(&m, &frames_at(&m, &instants()));
-    assert!(s.start_error < 0.005 && s.end_error < 0.005, "{s:?}");
-    assert_eq!(s.self_intersecting, 0, "{s:?}");
-    assert!(s.min_core_coverage > 0.99, "{s:?}");
+    morphs_well("fontawesome/plus.svg", "fontawesome/fish.svg");
 }
 
 #[test]
