@@ -869,7 +869,48 @@ fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -
                 .take(SLIT_TRIES)
                 .find(|&(_, i, j)| clear(ring[i], h[j]))
         });
-        let (_, i, j) = found?;
+        let (_, mut i, mut j) = found?;
+        // A slit from the foot of an earlier one (on an outline with few vertices, the same
+        // nearest corner for every hole) leaves pieces of no width between them that no cut
+        // can part: a slit to the nearest point of an edge off the core is taken instead.
+        let at = key(ring[i]);
+        if ring.iter().filter(|p| key(**p) == at).count() > 1 {
+            let n = ring.len();
+            // Not on an earlier slit either: the ring runs along it both ways.
+            let directed: HashSet<(Key, Key)> = (0..n)
+                .map(|e| (key(ring[e]), key(ring[(e + 1) % n])))
+                .collect();
+            let mut feet: Vec<(f64, usize, usize, Point)> = Vec::new();
+            for e in 0..n {
+                let (a, b) = (ring[e], ring[(e + 1) % n]);
+                let len2 = (b - a).hypot2();
+                if len2 == 0.0
+                    || core_edges.contains(&edge_key(a, b))
+                    || directed.contains(&(key(b), key(a)))
+                {
+                    continue;
+                }
+                for (jj, q) in h.iter().enumerate() {
+                    if need_j && !h_free[jj] {
+                        continue;
+                    }
+                    let u = ((*q - a).dot(b - a) / len2).clamp(0.0, 1.0);
+                    if u > 1e-6 && u < 1.0 - 1e-6 {
+                        let f = a + (b - a) * u;
+                        feet.push((f.distance_squared(*q), e, jj, f));
+                    }
+                }
+            }
+            feet.sort_by(|x, y| x.0.total_cmp(&y.0));
+            if let Some(&(_, e, jj, f)) = feet
+                .iter()
+                .take(SLIT_TRIES)
+                .find(|&&(_, _, jj, f)| clear(f, h[jj]))
+            {
+                ring.insert(e + 1, f);
+                (i, j) = (e + 1, jj);
+            }
+        }
         let mut out = ring[..=i].to_vec();
         out.extend((0..=h.len()).map(|m| h[(j + m) % h.len()]));
         out.extend_from_slice(&ring[i..]);

@@ -246,9 +246,8 @@ fn a_gap_closed_off_between_pieces_of_core_grows_as_an_island() {
 #[test]
 fn nearly_every_ordered_pair_of_the_font_awesome_icons_morphs() {
     // Far more pairs than pairs.json names: 702. Each morphs with exact ends, one command
-    // structure and no crossing half way, or fails with a one-line message; 696 morph now
-    // (the rest: parts still attached along five stretches, and two refused by the end-frame
-    // guard).
+    // structure and no crossing half way, or fails with a one-line message; 700 morph now
+    // (droplet and hand, both ways, are refused by the end-frame guard).
     let dir = corpus("fontawesome");
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
@@ -280,7 +279,7 @@ fn nearly_every_ordered_pair_of_the_font_awesome_icons_morphs() {
         }
     }
     assert_eq!(morphed + refused, 702, "the Font Awesome folder changed");
-    assert!(morphed >= 696, "{morphed} of 702 morph");
+    assert!(morphed >= 700, "{morphed} of 702 morph");
 }
 
 #[test]
