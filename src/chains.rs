@@ -238,9 +238,10 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             None => pieces.push((kind, shape.clone())),
         }
     }
-    // A piece bounded by the core all round, by more than one of its rings (a gap closed off
-    // between components of the core that touch): no stretch of it moves with a core ring.
-    // It grows from, or shrinks to, a point inside it, as an island.
+    // A piece bounded by the core all round but not by one whole ring of it (a gap closed off
+    // between components of the core that touch, or a hole pinched open onto the outline): no
+    // stretch of it moves with a core ring. It grows from, or shrinks to, a point inside it,
+    // as an island.
     let ring_of: HashMap<(Key, Key), usize> = core_rings
         .iter()
         .enumerate()
@@ -248,10 +249,16 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         .collect();
     let closed_off = |shape: &Vec<Ring>| {
         let r = &shape[0];
-        let rings: HashSet<usize> = (0..r.len())
+        let on: Vec<usize> = (0..r.len())
             .filter_map(|i| ring_of.get(&edge_key(r[i], r[(i + 1) % r.len()])).copied())
             .collect();
-        shape.len() == 1 && outside_stretches(r, &core_edges).is_empty() && rings.len() > 1
+        let rings: HashSet<usize> = on.iter().copied().collect();
+        // All round on the core, and not just one whole ring of it (a hole of the core that
+        // the part fills, handled below): on several rings, or on part of one (a hole of one
+        // shape pinched open onto the core's outline where the other's outline touches it).
+        shape.len() == 1
+            && on.len() == r.len()
+            && (rings.len() > 1 || rings.iter().all(|&k| r.len() < core_rings[k].len()))
     };
     let (gaps, pieces): (Vec<_>, Vec<_>) = pieces.into_iter().partition(|(_, s)| closed_off(s));
     let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();

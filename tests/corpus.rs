@@ -244,10 +244,20 @@ fn a_gap_closed_off_between_pieces_of_core_grows_as_an_island() {
 }
 
 #[test]
-fn nearly_every_ordered_pair_of_the_font_awesome_icons_morphs() {
+fn a_hole_pinched_open_onto_the_outline_closes_as_an_island() {
+    // droplet -> hand: the droplet's highlight is a hole, and the hand's outline touches it,
+    // so the hole is no hole of the core but a piece of B - K bounded by the core all round,
+    // on part of one ring. It was grown from its own outline to its own outline, so the hole
+    // stayed open (the destination off by 7 %, refused).
+    morphs_well("fontawesome/droplet.svg", "fontawesome/hand.svg");
+    morphs_well("fontawesome/hand.svg", "fontawesome/droplet.svg");
+}
+
+#[test]
+fn every_ordered_pair_of_the_font_awesome_icons_morphs() {
     // Far more pairs than pairs.json names: 702. Each morphs with exact ends, one command
-    // structure and no crossing half way, or fails with a one-line message; 700 morph now
-    // (droplet and hand, both ways, are refused by the end-frame guard).
+    // structure and no crossing half way, or fails with a one-line message; all of them morph
+    // now.
     let dir = corpus("fontawesome");
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
@@ -279,7 +289,7 @@ fn nearly_every_ordered_pair_of_the_font_awesome_icons_morphs() {
         }
     }
     assert_eq!(morphed + refused, 702, "the Font Awesome folder changed");
-    assert!(morphed >= 700, "{morphed} of 702 morph");
+    assert_eq!(morphed, 702, "{morphed} of 702 morph");
 }
 
 #[test]
