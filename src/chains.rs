@@ -817,6 +817,20 @@ fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -
         if signed_area(&h) * signed_area(outline) > 0.0 {
             h.reverse();
         }
+        // A hole that touches the ring so far (another hole of the part, where two pieces of
+        // the core touch) is joined there, by a slit of no length: the point is a pinch of
+        // the core, where cutting apart can start.
+        let touching = (0..ring.len()).find_map(|i| {
+            let at = key(ring[i]);
+            h.iter().position(|q| key(*q) == at).map(|j| (i, j))
+        });
+        if let Some((i, j)) = touching {
+            let mut out = ring[..=i].to_vec();
+            out.extend((1..=h.len()).map(|m| h[(j + m) % h.len()]));
+            out.extend_from_slice(&ring[i + 1..]);
+            ring = out;
+            continue;
+        }
         let (ring_free, h_free): (Vec<bool>, Vec<bool>) = (
             (0..ring.len()).map(|i| free(&ring, i)).collect(),
             (0..h.len()).map(|j| free(&h, j)).collect(),

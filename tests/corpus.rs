@@ -254,6 +254,16 @@ fn a_hole_pinched_open_onto_the_outline_closes_as_an_island() {
 }
 
 #[test]
+fn holes_that_touch_are_joined_where_they_touch() {
+    // The bowtie's two triangles meet at a point; inside the circle they are two holes of the
+    // part that touch. Each had a slit of its own to the outline, and no cut could part the
+    // two stretches that ran along both slits. The second is joined to the first where they
+    // touch, a pinch of the core where cutting apart starts.
+    morphs_well("fontawesome/circle.svg", "synthetic/bowtie.svg");
+    morphs_well("synthetic/bowtie.svg", "fontawesome/circle.svg");
+}
+
+#[test]
 fn every_ordered_pair_of_the_font_awesome_icons_morphs() {
     // Far more pairs than pairs.json names: 702. Each morphs with exact ends, one command
     // structure and no crossing half way, or fails with a one-line message; all of them morph
