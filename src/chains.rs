@@ -915,7 +915,7 @@ fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -
                     if need_j && !h_free[jj] {
                         continue;
                     }
-                    let u = ((*q - a).dot(b - a) / len2).clamp(0.0, 1.0);
+                    let u = crate::geometry::polygon::segment_share(*q, a, b);
                     if u > 1e-6 && u < 1.0 - 1e-6 {
                         let f = a + (b - a) * u;
                         feet.push((f.distance_squared(*q), e, jj, f));

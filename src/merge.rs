@@ -104,7 +104,9 @@ const UNTANGLE_PASSES: usize = 8;
 /// with the moved one moves with it, so no edge of the old position is left. The result is
 /// checked again, at most eight times.
 pub fn untangle(rings: &mut [Ring], tracks: &[Vec<Track>], reach: f64) {
-    use crate::geometry::polygon::{bbox, crossing_pairs, segments_cross, EdgeRef};
+    use crate::geometry::polygon::{
+        bbox, crossing_pairs, nearest_on_segment, segments_cross, EdgeRef,
+    };
     let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
     for _ in 0..UNTANGLE_PASSES {
         let pairs = crossing_pairs(rings);
@@ -193,17 +195,6 @@ fn bunch(ring: &Ring, v: usize, tol: f64) -> Vec<usize> {
         ahead += 1;
     }
     (0..=back + ahead).map(|k| (v + n - back + k) % n).collect()
-}
-
-/// The point of segment s1–s2 nearest to p.
-fn nearest_on_segment(p: Point, s1: Point, s2: Point) -> Point {
-    let d = s2 - s1;
-    let len2 = d.hypot2();
-    if len2 == 0.0 {
-        return s1;
-    }
-    let u = ((p - s1).dot(d) / len2).clamp(0.0, 1.0);
-    s1 + d * u
 }
 
 #[cfg(test)]

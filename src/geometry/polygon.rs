@@ -8,6 +8,37 @@ pub fn cross(a: Point, b: Point, c: Point) -> f64 {
     (b - a).cross(c - a)
 }
 
+/// How far along segment a–b the point nearest to `p` lies, as a share of the way from `a`
+/// (0 for a segment of no length).
+pub fn segment_share(p: Point, a: Point, b: Point) -> f64 {
+    let d = b - a;
+    let len2 = d.hypot2();
+    if len2 == 0.0 {
+        0.0
+    } else {
+        ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+    }
+}
+
+/// The point of segment a–b nearest to `p`.
+pub fn nearest_on_segment(p: Point, a: Point, b: Point) -> Point {
+    a + (b - a) * segment_share(p, a, b)
+}
+
+/// A triangle's inscribed circle: its radius and centre (a corner for a triangle of no size).
+pub fn incircle([a, b, c]: [Point; 3]) -> (f64, Point) {
+    let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
+    let per = la + lb + lc;
+    if per <= 0.0 {
+        return (0.0, a);
+    }
+    let centre = Point::new(
+        (la * a.x + lb * b.x + lc * c.x) / per,
+        (la * a.y + lb * b.y + lc * c.y) / per,
+    );
+    (cross(a, b, c).abs() / per, centre)
+}
+
 /// Signed area of a ring by the shoelace formula (positive for counter-clockwise in a y-up frame,
 /// which is clockwise on screen).
 pub fn signed_area(ring: &[Point]) -> f64 {

@@ -9,7 +9,7 @@
 
 use super::VertexPath;
 use crate::geometry::geodesic::Triangulation;
-use crate::geometry::polygon::cross;
+use crate::geometry::polygon::incircle;
 use crate::geometry::{Point, Ring};
 
 /// The paths of one island.
@@ -104,20 +104,6 @@ fn passed_twice(ring: &Ring) -> std::collections::BTreeSet<usize> {
         .filter(|v| v.len() > 1)
         .flatten()
         .collect()
-}
-
-/// A triangle's inscribed circle: its radius and centre (a corner for a triangle of no size).
-fn incircle([a, b, c]: [Point; 3]) -> (f64, Point) {
-    let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
-    let per = la + lb + lc;
-    if per <= 0.0 {
-        return (0.0, a);
-    }
-    let centre = Point::new(
-        (la * a.x + lb * b.x + lc * c.x) / per,
-        (la * a.y + lb * b.y + lc * c.y) / per,
-    );
-    (cross(a, b, c).abs() / per, centre)
 }
 
 fn centroid(ring: &Ring) -> Point {
