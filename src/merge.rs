@@ -105,11 +105,17 @@ const UNTANGLE_PASSES: usize = 8;
 /// checked again, at most eight times.
 pub fn untangle(rings: &mut [Ring], tracks: &[Vec<Track>], reach: f64) {
     use crate::geometry::polygon::{
-        bbox, crossing_pairs, nearest_on_segment, segments_cross, EdgeRef,
+        crossing_pairs_within, nearest_on_segment, rounding_tolerance, segments_cross, EdgeRef,
     };
-    let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
-    for _ in 0..UNTANGLE_PASSES {
-        let pairs = crossing_pairs(rings);
+    let tol = rounding_tolerance(rings.iter().flatten());
+    for pass in 0..UNTANGLE_PASSES {
+        // The first pass sees the rings `tol` was measured on; moves can change their span.
+        let pass_tol = if pass == 0 {
+            tol
+        } else {
+            rounding_tolerance(rings.iter().flatten())
+        };
+        let pairs = crossing_pairs_within(rings, pass_tol, usize::MAX);
         if pairs.is_empty() {
             return;
         }

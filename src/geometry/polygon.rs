@@ -164,6 +164,17 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<(EdgeRef, EdgeRef)> {
 
 /// [`crossing_pairs`], the first `cap` found.
 pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
+    crossing_pairs_within(rings, rounding_tolerance(rings.iter().flatten()), cap)
+}
+
+/// A billionth of the size of the drawing the points span: how close points count as one,
+/// and how close to an edge as touching it, when crossings are counted.
+pub fn rounding_tolerance<'a>(points: impl IntoIterator<Item = &'a Point>) -> f64 {
+    bbox(points).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()))
+}
+
+/// [`crossing_pairs_up_to`] with the [`rounding_tolerance`] given (known to the caller).
+pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
     /// An edge as the sweep reads it: its box in the sweep's axes ([`sweep_axes`]), its ends,
     /// and where it is in its ring's edge list (to tell neighbours apart).
     #[derive(Clone, Copy)]
@@ -180,7 +191,6 @@ pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef
         from: u32,
         to: u32,
     }
-    let tol = bbox(rings.iter().flatten()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
     let mut edges: Vec<Edge> = Vec::with_capacity(rings.iter().map(Vec::len).sum());
     for (ri, ring) in rings.iter().enumerate() {
         let kept = dedup_indices(ring, tol);
@@ -292,7 +302,7 @@ pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
 /// Pairs of edges of an open chain that cross (edge k from vertex k to k + 1), counted up to
 /// `cap`; runs of vertices within a billionth of the chain's size count as one.
 pub fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
-    let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+    let tol = rounding_tolerance(chain);
     chain_crossings(chain, tol, cap).map_or(cap + 1, |f| f.len())
 }
 
@@ -309,7 +319,7 @@ pub fn cut_loops(chain: &mut [Point], max_span: usize) {
     // other, so each round cuts all of those it can and one sweep finds the crossings anew.
     let mut cut = 0;
     for _ in 0..32 {
-        let tol = bbox(chain.iter()).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()));
+        let tol = rounding_tolerance(chain.iter());
         let Some(found) = chain_crossings(chain, tol, 64) else {
             return;
         };
