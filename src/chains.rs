@@ -85,6 +85,11 @@ pub struct Layout {
 
 type Key = (u64, u64);
 
+/// The keys of a ring's edges, in ring order (edge i from vertex i to vertex i + 1).
+fn edge_keys(r: &Ring) -> impl Iterator<Item = (Key, Key)> + '_ {
+    (0..r.len()).map(move |i| edge_key(r[i], r[(i + 1) % r.len()]))
+}
+
 fn edge_key(a: Point, b: Point) -> (Key, Key) {
     let (ka, kb) = (key(a), key(b));
     if ka <= kb {
@@ -142,22 +147,18 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         return Ok(layout);
     }
     let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
-    let core_edges: std::collections::HashSet<(Key, Key)> = core_rings
-        .iter()
-        .flat_map(|r| (0..r.len()).map(move |i| edge_key(r[i], r[(i + 1) % r.len()])))
-        .collect();
+    let core_edges: std::collections::HashSet<(Key, Key)> =
+        core_rings.iter().flat_map(|r| edge_keys(r)).collect();
     // A sliver runs along the core: thin, and sharing outline with it (a thin island is real).
     // The thinnest go first, as long as all dropped stay under 0.2 % of the drawing's area.
     let area_of = |s: &Vec<Ring>| s.iter().map(|r| signed_area(r)).sum::<f64>().abs();
+    let touches = |r: &Ring| edge_keys(r).any(|e| core_edges.contains(&e));
     let thin = |s: &Vec<Ring>| {
         let perimeter: f64 = s
             .iter()
             .map(|r| crate::geometry::polygon::ring_length(r))
             .sum();
-        let touches = s.iter().any(|r| {
-            (0..r.len()).any(|i| core_edges.contains(&edge_key(r[i], r[(i + 1) % r.len()])))
-        });
-        touches && 2.0 * area_of(s) < min_width * perimeter
+        s.iter().any(touches) && 2.0 * area_of(s) < min_width * perimeter
     };
     let every: Vec<(PartKind, &Vec<Ring>)> = ov
         .absorbed
@@ -213,9 +214,6 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     // A part attached along several stretches is cut into parts attached along one each.
     let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
     for (kind, shape) in kept {
-        let touches = |r: &Ring| {
-            (0..r.len()).any(|i| core_edges.contains(&edge_key(r[i], r[(i + 1) % r.len()])))
-        };
         let ring = if shape.len() == 1 {
             Some(shape[0].clone())
         } else if shape[1..].iter().any(touches)
@@ -245,12 +243,12 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     let ring_of: HashMap<(Key, Key), usize> = core_rings
         .iter()
         .enumerate()
-        .flat_map(|(k, r)| (0..r.len()).map(move |i| (edge_key(r[i], r[(i + 1) % r.len()]), k)))
+        .flat_map(|(k, r)| edge_keys(r).map(move |e| (e, k)))
         .collect();
     let closed_off = |shape: &Vec<Ring>| {
         let r = &shape[0];
-        let on: Vec<usize> = (0..r.len())
-            .filter_map(|i| ring_of.get(&edge_key(r[i], r[(i + 1) % r.len()])).copied())
+        let on: Vec<usize> = edge_keys(r)
+            .filter_map(|e| ring_of.get(&e).copied())
             .collect();
         let rings: HashSet<usize> = on.iter().copied().collect();
         // All round on the core, and not just one whole ring of it (a hole of the core that
@@ -266,18 +264,12 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
     for (i, (_, shape)) in all.iter().enumerate() {
         for ring in shape.iter() {
-            for j in 0..ring.len() {
-                owner.insert(edge_key(ring[j], ring[(j + 1) % ring.len()]), i);
-            }
+            owner.extend(edge_keys(ring).map(|e| (e, i)));
         }
     }
     let labels: Vec<Vec<Option<usize>>> = core_rings
         .iter()
-        .map(|r| {
-            (0..r.len())
-                .map(|i| owner.get(&edge_key(r[i], r[(i + 1) % r.len()])).copied())
-                .collect()
-        })
+        .map(|r| edge_keys(r).map(|e| owner.get(&e).copied()).collect())
         .collect();
     let whole = |k: usize| {
         labels[k]
@@ -313,8 +305,7 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             // touches itself where it joins it).
             let edges = core_ring_edges(ring);
             let o = &shape[0];
-            let outer_is_ring = o.len() == ring.len()
-                && (0..o.len()).all(|j| edges.contains(&edge_key(o[j], o[(j + 1) % o.len()])));
+            let outer_is_ring = o.len() == ring.len() && edge_keys(o).all(|e| edges.contains(&e));
             used[i] += 1;
             if outer_is_ring {
                 // A part that fills a hole of the core: its outline is this whole ring, and its
@@ -651,9 +642,7 @@ fn shortest_cut(
         return None;
     }
     // A path that runs along an edge of the outline cuts nothing there.
-    let edges: HashSet<(Key, Key)> = (0..n)
-        .map(|i| edge_key(ring[i], ring[(i + 1) % n]))
-        .collect();
+    let edges: HashSet<(Key, Key)> = edge_keys(ring).collect();
     if cut
         .windows(2)
         .any(|w| edges.contains(&edge_key(w[0], w[1])))
@@ -943,8 +932,7 @@ fn slit_open(outline: &Ring, holes: &[Ring], core_edges: &HashSet<(Key, Key)>) -
 /// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
 fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
     let edges = core_ring_edges(core);
-    let n = outline.len();
-    if !(0..n).any(|i| edges.contains(&edge_key(outline[i], outline[(i + 1) % n]))) {
+    if !edge_keys(outline).any(|e| edges.contains(&e)) {
         return None;
     }
     let mut seen: HashMap<Key, usize> = HashMap::new();
@@ -956,9 +944,7 @@ fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
 }
 
 fn core_ring_edges(ring: &Ring) -> std::collections::HashSet<(Key, Key)> {
-    (0..ring.len())
-        .map(|i| edge_key(ring[i], ring[(i + 1) % ring.len()]))
-        .collect()
+    edge_keys(ring).collect()
 }
 
 /// Joins holes to an open chain by slits: each hole, walked against the sense `sense` of the

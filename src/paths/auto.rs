@@ -149,7 +149,7 @@ const TANGLED: usize = 100;
 /// part attached round a whole ring of the core (v_I0 = v_I1) leaves that ring bare then,
 /// briefly enough to fall between the ten.
 fn score_instants(levels: &[f64]) -> Vec<f64> {
-    let mut us: Vec<f64> = (0..10).map(|s| 0.05 + 0.1 * s as f64).collect();
+    let mut us = even_instants();
     let top = levels.iter().copied().fold(0.0f64, f64::max);
     let bottom = levels.iter().copied().fold(0.0f64, f64::min);
     if top - bottom > 0.0 {
@@ -167,8 +167,12 @@ fn score_instants(levels: &[f64]) -> Vec<f64> {
 /// [`score`], or a lower bound of it once that bound reaches `bound` (the candidate cannot win
 /// then), or once the crossings pass 100 (`TANGLED`).
 pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
-    let instants: Vec<f64> = (0..10).map(|s| 0.05 + 0.1 * s as f64).collect();
-    score_at(paths, part, bound, &instants)
+    score_at(paths, part, bound, &even_instants())
+}
+
+/// Ten instants of the part's progress, in the middle of ten equal steps.
+fn even_instants() -> Vec<f64> {
+    (0..10).map(|s| 0.05 + 0.1 * s as f64).collect()
 }
 
 /// [`score_below`] at the given instants of the part's progress (increasing).
