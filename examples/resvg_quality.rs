@@ -13,19 +13,8 @@ use std::path::{Path, PathBuf};
 use svgmorph::quality::measure;
 use svgmorph::{input, Morph, Options};
 
-fn svg_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            svg_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "svg") {
-            out.push(p);
-        }
-    }
-}
+#[path = "../tests/common/files.rs"]
+mod files;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -40,12 +29,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .position(|a| a == "--pairs")
         .and_then(|i| args.get(i + 1));
-    let mut files = Vec::new();
     // Each job: the source file, and the destination file.
     let jobs: Vec<(PathBuf, PathBuf)> = match pairs_dir {
         Some(dir) => {
-            svg_files(Path::new(dir), &mut files);
-            files.sort();
+            let files = files::svg_files(Path::new(dir));
             files
                 .iter()
                 .flat_map(|a| {
@@ -57,8 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .collect()
         }
         None => {
-            svg_files(&root.join("../shared/corpus/resvg-tests"), &mut files);
-            files.sort();
+            let files = files::svg_files(&root.join("../shared/corpus/resvg-tests"));
             let disc = root.join("tests/data/disc.svg");
             files.iter().map(|f| (f.clone(), disc.clone())).collect()
         }

@@ -268,14 +268,7 @@ fn every_ordered_pair_of_the_font_awesome_icons_morphs() {
     // Far more pairs than pairs.json names: 702. Each morphs with exact ends, one command
     // structure and no crossing half way, or fails with a one-line message; all of them morph
     // now.
-    let dir = corpus("fontawesome");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "svg"))
-        .collect();
-    files.sort();
+    let files = common::files::svg_files(&corpus("fontawesome"));
     let name =
         |p: &std::path::Path| format!("fontawesome/{}", p.file_name().unwrap().to_string_lossy());
     let (mut morphed, mut refused) = (0, 0);

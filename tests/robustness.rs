@@ -11,20 +11,6 @@ use std::time::{Duration, Instant};
 
 const LIMIT: Duration = Duration::from_secs(20);
 
-fn svg_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            svg_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "svg") {
-            out.push(p);
-        }
-    }
-}
-
 enum Outcome {
     Morphed(String),
     Failed(String),
@@ -107,9 +93,7 @@ fn check_animation(svg: &str) -> Result<(), String> {
 
 #[test]
 fn every_resvg_test_file_morphs_or_fails_cleanly() {
-    let mut files = Vec::new();
-    svg_files(&common::corpus().join("resvg-tests"), &mut files);
-    files.sort();
+    let files = common::files::svg_files(&common::corpus().join("resvg-tests"));
     assert!(
         files.len() > 1700,
         "the resvg corpus is missing ({} files)",
@@ -175,9 +159,7 @@ fn every_resvg_test_file_morphs_or_fails_cleanly() {
 #[test]
 fn morphed_resvg_files_have_exact_end_frames() {
     // In-process, on every tenth file: the library's own measures.
-    let mut files = Vec::new();
-    svg_files(&common::corpus().join("resvg-tests"), &mut files);
-    files.sort();
+    let files = common::files::svg_files(&common::corpus().join("resvg-tests"));
     let disc = svgmorph::input::load(
         &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/disc.svg"),
     )

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod files;
+
 use std::path::PathBuf;
 use svgmorph::{input, Morph, Options};
 
