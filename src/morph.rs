@@ -274,6 +274,9 @@ pub fn pole(r: &Region, near: Point) -> Option<Point> {
             let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
             let per = la + lb + lc;
             if per > 0.0 {
+                // (Not `polygon::incircle`: that divides, this multiplies by the reciprocal,
+                // as kurbo's Vec2 does; poles, and the offsets they give, differ in the last
+                // bit between the two.)
                 let centre = (a.to_vec2() * la + b.to_vec2() * lb + c.to_vec2() * lc) / per;
                 circles.push((cross(a, b, c).abs() / per, centre.to_point()));
             }
