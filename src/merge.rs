@@ -98,9 +98,10 @@ const UNTANGLE_PASSES: usize = 8;
 /// Where a part is cut apart, or two pieces of the core nearly touch, the fronts on the two
 /// sides slide along one line, each with its own vertices. Their chords cut the line's bends
 /// from either side and cross by a fraction of the spacing, though each side keeps to its own
-/// piece. For each crossing pair of edges, the moving vertex nearest the other edge is put on
-/// that edge (or on its end, where it sits in the corner the edge makes with the next), if it
-/// is at most `reach` from it; vertices that never move are left alone. Every vertex bunched
+/// piece. For each crossing pair of edges, the moving vertex nearest the other edge, if it is
+/// at most `reach` from that edge, is put on it; where it sits in the corner the edge makes
+/// with the next, it goes to that corner instead, which can be farther than `reach`. Vertices
+/// that never move are left alone. Every vertex bunched
 /// with the moved one moves with it, so no edge of the old position is left. The result is
 /// checked again, at most eight times.
 pub fn untangle(rings: &mut [Ring], tracks: &[Vec<Track>], reach: f64) {

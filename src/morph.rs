@@ -22,8 +22,8 @@ use rayon::prelude::*;
 /// error on small details); a morph beyond it is refused.
 pub const END_TOLERANCE: f64 = 0.01;
 
-/// How far, in spacings, a vertex of an in-between frame may be moved to undo a hairline
-/// crossing with a neighbouring front (see [`merge::untangle`]).
+/// How far, in spacings, a vertex of an in-between frame may lie from a neighbouring front's
+/// edge for [`merge::untangle`] to put it back on that edge (or its corner).
 pub const UNTANGLE_REACH: f64 = 0.5;
 
 /// The vertex count a morph aims at when neither spacing nor count is given.
@@ -92,7 +92,7 @@ pub struct Morph {
     tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
     pub offset: Vec2,
-    /// How far [`merge::untangle`] may move a vertex of an in-between frame.
+    /// How near an edge [`merge::untangle`] takes a vertex of an in-between frame to be.
     reach: f64,
 }
 
