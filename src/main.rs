@@ -335,10 +335,15 @@ fn explain(morph: &Morph) {
                 }
             })
             .collect();
-        let why = if c.scores.len() > 1 {
-            "the lowest score"
+        let why = if c.untried > 0 {
+            format!(
+                "a score of 0, which no later candidate can beat; {} not tried",
+                c.untried
+            )
+        } else if c.scores.len() > 1 {
+            "the lowest score".to_string()
         } else {
-            "as asked"
+            "as asked".to_string()
         };
         eprintln!(
             "part {i}: {kind}, area {:.1}, C_out {} / C_in {} vertices, d_max {:.2}: {} ({why}; {})",

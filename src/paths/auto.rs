@@ -25,6 +25,9 @@ pub struct Choice {
     pub used: Used,
     /// Each candidate considered, with its score (lower is better).
     pub scores: Vec<(Used, f64)>,
+    /// Candidates not built at all, because one before them scored within [`TIE`] of 0 and no
+    /// later one could beat it.
+    pub untried: usize,
     /// Area of the part.
     pub area: f64,
     /// The deepest level of the part: the largest distance inside it from C_out to C_in.
@@ -63,15 +66,22 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     let instants = score_instants(&mm.levels);
     let mut best: Option<(f64, PartPaths)> = None;
     let mut scores = Vec::new();
+    let mut untried = 0;
+    let scored =
+        method == Method::Auto || (method == Method::Perimeter && shape == PathShape::Auto);
     for make in candidates {
+        // Scores are never negative and a later candidate must win by more than `TIE`: once
+        // one scores within `TIE` of 0, the rest cannot change the choice.
+        if scored && best.as_ref().is_some_and(|(b, _)| *b <= TIE) {
+            untried += 1;
+            continue;
+        }
         // (Taut paths over their budget are no candidate, nor paths whose ends do not trace
         // the part: Projection on a part its base line does not see whole.)
         let Some(p) = make().filter(|p| ends_trace_the_part(p, part, area)) else {
             continue;
         };
-        let s = if method == Method::Auto
-            || (method == Method::Perimeter && shape == PathShape::Auto)
-        {
+        let s = if scored {
             score_at(
                 &p,
                 part,
@@ -82,7 +92,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
             f64::NAN
         };
         scores.push((p.used, s));
-        if best.as_ref().is_none_or(|(b, _)| s < *b - 1e-9) {
+        if best.as_ref().is_none_or(|(b, _)| s < *b - TIE) {
             best = Some((s, p));
         }
     }
@@ -94,11 +104,16 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     let choice = Choice {
         used: paths.used,
         scores,
+        untried,
         area,
         depth,
     };
     (paths, choice)
 }
+
+/// How much lower a later candidate's score must be to win: closer scores are a tie, and the
+/// earlier candidate keeps it.
+const TIE: f64 = 1e-9;
 
 /// Share of a part's area by which its paths' ends may miss its outline (rounding).
 const END_SLACK: f64 = 1e-4;
@@ -164,8 +179,8 @@ fn score_instants(levels: &[f64]) -> Vec<f64> {
     us
 }
 
-/// [`score`], or a lower bound of it once that bound reaches `bound` (the candidate cannot win
-/// then), or once the crossings pass 100 (`TANGLED`).
+/// [`score`], or a lower bound of it once that bound comes within [`TIE`] of `bound` (the
+/// candidate cannot win then), or once the crossings pass 100 (`TANGLED`).
 pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     score_at(paths, part, bound, &even_instants())
 }
@@ -220,7 +235,7 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         // crossings with C_in too would count every vertex that slides along C_in and cuts
         // one of its corners, which at fine spacing is most of them.
         cross += open_crossings_up_to(&ring[..moving], TANGLED + 1);
-        if cross as f64 >= bound || cross > TANGLED {
+        if cross as f64 >= bound - TIE || cross > TANGLED {
             return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
         }
         let m = vec![vec![thin(&ring)]];
@@ -236,6 +251,11 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
             worst_back = worst_back.max(left - prev);
         }
         last = Some(left);
+        // Every term only grows: a candidate already past the bound cannot win.
+        let so_far = cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
+        if so_far >= bound - TIE {
+            return so_far;
+        }
     }
     cross as f64 + 10.0 * worst_out + 10.0 * worst_back
 }
@@ -272,6 +292,18 @@ mod tests {
             c_out,
             c_in,
         }
+    }
+
+    #[test]
+    fn a_perfect_score_leaves_the_later_candidates_untried() {
+        // The lobe is simple: taut paths score 0, and nothing after them can win.
+        let part = lobe(100);
+        let split = crate::distance::split_by_count(&part);
+        let (paths, choice) = build(&part, split, Method::Auto, PathShape::Auto);
+        assert_eq!(choice.scores.len(), 1, "{:?}", choice.scores);
+        assert!(choice.scores[0].1 <= TIE, "{:?}", choice.scores);
+        assert_eq!(choice.untried, 3);
+        assert_eq!(paths.used, choice.scores[0].0);
     }
 
     #[test]
