@@ -118,7 +118,8 @@ impl Morph {
                 i_overlay::core::overlay_rule::OverlayRule::Subject,
             )
         };
-        let (a, b) = (&normal(a), &normal(b));
+        let (a, b) = rayon::join(|| normal(a), || normal(b));
+        let (a, b) = (&a, &b);
         // Where the shapes do not overlap, the destination is moved onto the source for the
         // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
         let mut offset = options.offset.unwrap_or(Vec2::ZERO);
@@ -160,7 +161,7 @@ impl Morph {
         resample(&mut layout, spacing, &pins);
         let splits: Vec<Split> = layout
             .parts
-            .iter_mut()
+            .par_iter_mut()
             .map(|p| resample_part(p, spacing, &pins))
             .collect();
         // Parts are independent: both cores build them.
@@ -173,7 +174,7 @@ impl Morph {
             .unzip();
         let islands: Vec<IslandPaths> = layout
             .islands
-            .iter()
+            .par_iter()
             .map(|i| IslandPaths::new(&i.ring, i.present_at_start))
             .collect();
         let tracks = merge::merge(&layout, &parts, &islands);
@@ -198,14 +199,21 @@ impl Morph {
     fn check_ends(&self) -> Result<()> {
         use crate::geometry::polygon::region_area;
         use i_overlay::core::overlay_rule::OverlayRule;
-        for (t, target, name) in [(0.0, &self.a, "source"), (1.0, &self.b, "destination")] {
-            let rings: Region = self.rings_at(t).into_iter().map(|r| vec![r]).collect();
-            let area = region_area(target);
-            if area <= 0.0 {
-                // Nothing to trace: a shape that vanishes, or one that appears.
-                continue;
-            }
-            let off = crate::overlap::boolean_area(&rings, target, OverlayRule::Xor) / area;
+        let ends = [(0.0, &self.a, "source"), (1.0, &self.b, "destination")];
+        // Share of each end's target area that the end frame misses or adds; both cores.
+        let offs: Vec<Option<f64>> = ends
+            .par_iter()
+            .map(|&(t, target, _)| {
+                let area = region_area(target);
+                // Nothing to trace (a shape that vanishes, or one that appears): `None`.
+                (area > 0.0).then(|| {
+                    let rings: Region = self.rings_at(t).into_iter().map(|r| vec![r]).collect();
+                    crate::overlap::boolean_area(&rings, target, OverlayRule::Xor) / area
+                })
+            })
+            .collect();
+        for (&(_, _, name), off) in ends.iter().zip(offs) {
+            let Some(off) = off else { continue };
             if off > END_TOLERANCE {
                 return Err(Error::Unsupported(format!(
                     "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
