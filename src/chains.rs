@@ -9,7 +9,7 @@ use crate::geometry::point_key as key;
 use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Ring};
 use crate::overlap::Overlap;
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// Whether a part sinks into the core or grows out of it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -147,7 +147,7 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         return Ok(layout);
     }
     let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
-    let core_edges: std::collections::HashSet<(Key, Key)> =
+    let core_edges: rustc_hash::FxHashSet<(Key, Key)> =
         core_rings.iter().flat_map(|r| edge_keys(r)).collect();
     // A sliver runs along the core: thin, and sharing outline with it (a thin island is real).
     // The thinnest go first, as long as all dropped stay under 0.2 % of the drawing's area.
@@ -202,11 +202,11 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
         .map(|(_, p)| *p)
         .collect();
     // Points where the core touches itself (or two of its components touch).
-    let mut seen: HashMap<Key, usize> = HashMap::new();
+    let mut seen: HashMap<Key, usize> = HashMap::default();
     for p in core_rings.iter().flat_map(|r| r.iter()) {
         *seen.entry(key(*p)).or_default() += 1;
     }
-    let pinches: std::collections::HashSet<Key> = seen
+    let pinches: rustc_hash::FxHashSet<Key> = seen
         .into_iter()
         .filter(|&(_, c)| c > 1)
         .map(|(k, _)| k)
@@ -261,7 +261,7 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
     let (gaps, pieces): (Vec<_>, Vec<_>) = pieces.into_iter().partition(|(_, s)| closed_off(s));
     let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
     // Every edge of every part outline (holes included), by owner.
-    let mut owner: HashMap<(Key, Key), usize> = HashMap::new();
+    let mut owner: HashMap<(Key, Key), usize> = HashMap::default();
     for (i, (_, shape)) in all.iter().enumerate() {
         for ring in shape.iter() {
             owner.extend(edge_keys(ring).map(|e| (e, i)));
@@ -935,7 +935,7 @@ fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
     if !edge_keys(outline).any(|e| edges.contains(&e)) {
         return None;
     }
-    let mut seen: HashMap<Key, usize> = HashMap::new();
+    let mut seen: HashMap<Key, usize> = HashMap::default();
     for p in outline {
         *seen.entry(key(*p)).or_default() += 1;
     }
@@ -943,7 +943,7 @@ fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
         .position(|p| seen.get(&key(*p)).is_some_and(|&c| c >= 2))
 }
 
-fn core_ring_edges(ring: &Ring) -> std::collections::HashSet<(Key, Key)> {
+fn core_ring_edges(ring: &Ring) -> rustc_hash::FxHashSet<(Key, Key)> {
     edge_keys(ring).collect()
 }
 
@@ -1016,7 +1016,7 @@ fn split_runs(core: &Ring, label: &[Option<usize>]) -> Result<Vec<Run>> {
 fn outer_chain(
     ring: &Ring,
     c_in: &[Point],
-    core_edges: &std::collections::HashSet<(Key, Key)>,
+    core_edges: &rustc_hash::FxHashSet<(Key, Key)>,
 ) -> Result<Vec<Point>> {
     let n = ring.len();
     let (v0, v1) = (c_in[0], c_in[c_in.len() - 1]);
@@ -1094,7 +1094,7 @@ mod tests {
                 .collect()
         };
         let (inner, outer) = (arc(10.0, false), arc(12.0, true));
-        let mut core = HashSet::new();
+        let mut core = HashSet::default();
         for c in [&inner, &outer] {
             for w in c.windows(2) {
                 core.insert(edge_key(w[0], w[1]));
@@ -1109,7 +1109,7 @@ mod tests {
     fn a_band_between_two_stretches_is_cut_down_its_middle() {
         let (ring, core) = band();
         assert_eq!(outside_stretches(&ring, &core).len(), 2);
-        let pieces = cut_apart(&ring, &core, &HashSet::new());
+        let pieces = cut_apart(&ring, &core, &HashSet::default());
         assert_eq!(pieces.len(), 2, "{pieces:?}");
         let total: f64 = pieces.iter().map(|p| signed_area(p)).sum();
         assert!((total / signed_area(&ring) - 1.0).abs() < 1e-9);

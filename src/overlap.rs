@@ -294,7 +294,7 @@ mod tests {
         assert!((region_area(&one.grown) - (region_area(&b) - largest)).abs() < 1e-6);
         // Every vertex of K is a vertex of a part, bit for bit, and no part has a spike.
         let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
-        let parts: std::collections::HashSet<_> = one
+        let parts: rustc_hash::FxHashSet<_> = one
             .absorbed
             .iter()
             .chain(&one.grown)

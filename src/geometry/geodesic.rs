@@ -62,7 +62,8 @@ impl Triangulation {
         if tris.is_empty() || (area - want).abs() > 1e-6 * want.max(1e-12) {
             return None;
         }
-        let mut edges = std::collections::HashMap::with_capacity(tris.len() * 3);
+        let mut edges =
+            rustc_hash::FxHashMap::with_capacity_and_hasher(tris.len() * 3, Default::default());
         let mut nbr = vec![[NONE; 3]; tris.len()];
         for (ti, t) in tris.iter().enumerate() {
             for e in 0..3 {

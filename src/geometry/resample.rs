@@ -3,7 +3,7 @@
 use super::point_key as bits;
 use super::polygon::{chain_length, turn_angle};
 use super::Point;
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// A turn sharper than this (radians) is a corner that resampling keeps.
 pub const CORNER_ANGLE: f64 = 0.35;
@@ -14,7 +14,7 @@ pub const CORNER_ANGLE: f64 = 0.35;
 /// between two kept points the chain is cut into pieces of equal arc length, as many as
 /// `round(length / spacing)` (at least one). The result starts and ends with the chain's ends.
 pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
-    resample_chain_pinned(chain, spacing, &Pins::new())
+    resample_chain_pinned(chain, spacing, &Pins::default())
 }
 
 /// Points resampling keeps exactly, as their coordinates' bits (see [`crowded_vertices`]).
@@ -47,7 +47,7 @@ pub fn resample_chain_pinned(chain: &[Point], spacing: f64, pins: &Pins) -> Vec<
 /// the pieces are shared among the runs in proportion to their lengths (largest remainders), and
 /// each run is cut evenly. End points and corners are kept exactly.
 pub fn resample_chain_to(chain: &[Point], pieces: usize) -> Vec<Point> {
-    resample_chain_to_pinned(chain, pieces, &Pins::new())
+    resample_chain_to_pinned(chain, pieces, &Pins::default())
 }
 
 /// [`resample_chain_to`] that also keeps every vertex in `pins` exactly (each stretch between
@@ -126,13 +126,13 @@ fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
 /// sides of a cut share their vertices). Cost: a grid of `dist`-sized
 /// cells, about linear in the number of vertices.
 pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
-    let mut pins = Pins::new();
+    let mut pins = Pins::default();
     if dist.is_nan() || dist <= 0.0 {
         return pins;
     }
     let cell = |p: Point| ((p.x / dist).floor() as i64, (p.y / dist).floor() as i64);
     // Every edge in each cell its bounding box covers: (chain, edge index).
-    let mut grid: HashMap<(i64, i64), Vec<(usize, usize)>> = HashMap::new();
+    let mut grid: HashMap<(i64, i64), Vec<(usize, usize)>> = HashMap::default();
     let cums: Vec<Vec<f64>> = chains.iter().map(|(c, _)| cumulative_lengths(c)).collect();
     let edges = |c: &[Point], closed: bool| {
         if closed {

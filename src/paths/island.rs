@@ -94,7 +94,7 @@ fn far_from_slits(tri: &Triangulation, ring: &Ring) -> Option<Point> {
 
 /// The vertices of a ring at a point the ring passes more than once (the ends of slits).
 fn passed_twice(ring: &Ring) -> std::collections::BTreeSet<usize> {
-    let mut seen: std::collections::HashMap<_, Vec<usize>> = std::collections::HashMap::new();
+    let mut seen: rustc_hash::FxHashMap<_, Vec<usize>> = rustc_hash::FxHashMap::default();
     for (i, p) in ring.iter().enumerate() {
         seen.entry(crate::geometry::point_key(*p))
             .or_default()
