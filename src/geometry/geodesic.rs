@@ -129,6 +129,19 @@ impl Triangulation {
         Some(path)
     }
 
+    /// What [`Self::shortest_path_within`] would take off `budget`, and whether it would find
+    /// a path (`Some`), without building the path: the sleeve is walked, not pulled taut, which
+    /// costs a small part as much. A caller with many paths to build learns this way whether
+    /// they fit the budget before building any.
+    pub fn sleeve_cost_within(&self, a: usize, b: usize, budget: &mut usize) -> Option<()> {
+        if a == b {
+            return Some(());
+        }
+        let (a_in, _) = self.anchor(a, b)?;
+        let (b_in, _) = self.anchor(b, a)?;
+        self.trimmed_sleeve(a_in, b_in, budget).map(|_| ())
+    }
+
     /// A triangulated vertex to start from: `v` itself, or (for a vertex earcut dropped) the
     /// nearest triangulated neighbour along the ring, towards `other`, with the points passed.
     fn anchor(&self, v: usize, other: usize) -> Option<(usize, Vec<Point>)> {
@@ -151,6 +164,13 @@ impl Triangulation {
 
     /// Funnel algorithm between two triangulated vertices.
     fn funnel(&self, a: usize, b: usize, budget: &mut usize) -> Option<Vec<Point>> {
+        let sleeve = self.trimmed_sleeve(a, b, budget)?;
+        self.pull(self.pts[a], self.pts[b], &sleeve)
+    }
+
+    /// The sleeve from the last triangle round vertex `a` to the first round `b`, its length
+    /// taken off `budget` (see [`Self::shortest_path_within`]).
+    fn trimmed_sleeve(&self, a: usize, b: usize, budget: &mut usize) -> Option<Vec<usize>> {
         let mut sleeve = match self.tree_sleeve(self.around[a][0], self.around[b][0], *budget) {
             Ok(sleeve) => sleeve,
             Err(Apart) => return None,
@@ -171,7 +191,7 @@ impl Triangulation {
             .unwrap_or(sleeve.len() - 1);
         sleeve.truncate(last + 1);
         *budget -= sleeve.len().min(*budget);
-        self.pull(self.pts[a], self.pts[b], &sleeve)
+        Some(sleeve)
     }
 
     /// The triangles from `s` to `t` along the dual tree (the triangles of a simple polygon
@@ -394,6 +414,11 @@ impl Triangulation {
             }
         }
         parent
+    }
+
+    /// The number of triangles: the longest a sleeve can be.
+    pub fn triangle_count(&self) -> usize {
+        self.tris.len()
     }
 
     /// The triangles, as their corner points (counter-clockwise).
@@ -870,6 +895,29 @@ mod tests {
         }
         frame.push(Point::new(10.0, 10.0));
         vec![spiral, frame, u_shape()]
+    }
+
+    #[test]
+    fn a_sleeve_costs_what_its_path_takes_off_the_budget() {
+        for ring in bendy_shapes() {
+            let t = Triangulation::new(&ring).expect("triangulates");
+            let n = ring.len();
+            // Budgets that run out at some pair, and one that never does.
+            for start in [50, 400, usize::MAX] {
+                let (mut cost, mut path) = (start, start);
+                for a in (0..n).step_by(7) {
+                    let b = (a * 31 + n / 2) % n;
+                    let walked = t.sleeve_cost_within(a, b, &mut cost);
+                    let pulled = t.shortest_path_within(a, b, &mut path);
+                    assert_eq!(walked.is_some(), pulled.is_some(), "{a} -> {b}");
+                    assert_eq!(cost, path, "{a} -> {b} from a budget of {start}");
+                }
+                // (The spiral and the frame are long enough to exhaust small budgets.)
+                if n > 100 && start < 1000 {
+                    assert_eq!(cost, 0, "a budget of {start} never ran out");
+                }
+            }
+        }
     }
 
     #[test]

@@ -390,6 +390,20 @@ pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> Option<PartPaths> {
     let k = mm.k0 + mm.k1;
     let tri = mm.tri.as_ref()?;
     let mut budget = taut_budget(mm.ring.len());
+    // Whether the paths fit the budget, told by walking their sleeves first: pulling them taut
+    // costs far more, and was wasted on parts that run out of it. (A sleeve is at most every
+    // triangle, a walk round the boundary at most the ring: small parts always fit.)
+    let longest = tri.triangle_count().max(mm.ring.len() + 1);
+    if k.saturating_mul(longest) > budget {
+        let mut left = budget;
+        for i in 1..=k {
+            match tri.sleeve_cost_within(i, mm.targets[i - 1], &mut left) {
+                Some(()) => {}
+                None if left == 0 => return None,
+                None => left = left.checked_sub(walk_indices(mm, i).len())?,
+            }
+        }
+    }
     let mut walks: Vec<Vec<Point>> = Vec::with_capacity(k);
     for i in 1..=k {
         let walk = match tri.shortest_path_within(i, mm.targets[i - 1], &mut budget) {
