@@ -139,7 +139,96 @@ impl Triangulation {
         }
         let (a_in, _) = self.anchor(a, b)?;
         let (b_in, _) = self.anchor(b, a)?;
-        self.trimmed_sleeve(a_in, b_in, budget).map(|_| ())
+        let len = match self.trimmed_sleeve_len(a_in, b_in, *budget) {
+            Ok(Some(len)) => len,
+            Ok(None) => self.trimmed_sleeve(a_in, b_in, &mut budget.clone())?.len(),
+            Err(Apart) => return None,
+            Err(TooLong) => {
+                *budget = 0;
+                return None;
+            }
+        };
+        *budget -= len.min(*budget);
+        Some(())
+    }
+
+    /// The length of [`Self::trimmed_sleeve`], counted along the walk without building the
+    /// sleeve. The triangles round a vertex are one run of the sleeve, which starts in `a`'s
+    /// run and ends in `b`'s; `Ok(None)` where the walk finds them otherwise (a ring that
+    /// touches itself), for the caller to build the sleeve instead.
+    fn trimmed_sleeve_len(
+        &self,
+        a: usize,
+        b: usize,
+        limit: usize,
+    ) -> Result<Option<usize>, NoSleeve> {
+        let has = |t: usize, v: usize| self.tris[t].contains(&v);
+        let (mut x, mut y) = (self.around[a][0], self.around[b][0]);
+        // Triangles walked from either end (both count the meeting triangle once at the end),
+        // and for each vertex the triangles round it and the extreme places they were seen.
+        let (mut up, mut down) = (1usize, 1usize);
+        let (mut count_a, mut count_b) = (usize::from(has(x, a)), usize::from(has(x, b)));
+        let mut last_a_up = 0;
+        let mut first_b_up = has(x, b).then_some(0);
+        let mut first_a_down = None;
+        let mut last_b_down = 0;
+        if x != y {
+            count_a += usize::from(has(y, a));
+            count_b += usize::from(has(y, b));
+            first_a_down = has(y, a).then_some(0);
+        }
+        while x != y {
+            if up + down > limit.saturating_add(2) {
+                return Err(TooLong);
+            }
+            if self.depth[x] >= self.depth[y] {
+                x = self.parent[x];
+                if x == NONE {
+                    return Err(Apart);
+                }
+                if x == y {
+                    // The meeting triangle, already counted from the other end.
+                    up += 1;
+                    break;
+                }
+                if has(x, a) {
+                    last_a_up = up;
+                    count_a += 1;
+                }
+                if has(x, b) {
+                    first_b_up.get_or_insert(up);
+                    count_b += 1;
+                }
+                up += 1;
+            } else {
+                y = self.parent[y];
+                if y == NONE {
+                    return Err(Apart);
+                }
+                if y == x {
+                    down += 1;
+                    break;
+                }
+                if has(y, a) {
+                    first_a_down.get_or_insert(down);
+                    count_a += 1;
+                }
+                if has(y, b) {
+                    last_b_down = down;
+                    count_b += 1;
+                }
+                down += 1;
+            }
+        }
+        // The sleeve is the `up` walk, meeting triangle last, then the `down` walk reversed.
+        let total = up + down - 1;
+        let from_end = |j: usize| total - 1 - j;
+        let first = first_a_down.map_or(last_a_up, |j| last_a_up.max(from_end(j)));
+        let b_from = first_b_up.map_or(from_end(last_b_down), |i| i.min(from_end(last_b_down)));
+        if count_a != first + 1 || count_b != total - b_from {
+            return Ok(None);
+        }
+        Ok(Some(b_from.max(first) - first + 1))
     }
 
     /// A triangulated vertex to start from: `v` itself, or (for a vertex earcut dropped) the
