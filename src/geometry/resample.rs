@@ -131,8 +131,12 @@ pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
         return pins;
     }
     let cell = |p: Point| ((p.x / dist).floor() as i64, (p.y / dist).floor() as i64);
-    // Every edge in each cell its bounding box covers: (chain, edge index).
-    let mut grid: HashMap<(i64, i64), Vec<(usize, usize)>> = HashMap::default();
+    // Every edge in each cell its bounding box covers, as (cell by row then column, chain,
+    // edge index), sorted into one run per cell (one list, not one allocation per cell).
+    let mut grid: Vec<((i64, i64), u32, u32)> = Vec::new();
+    let mut list = |(x, y): (i64, i64), ci: usize, e: usize| {
+        grid.push(((y, x), ci as u32, e as u32));
+    };
     let cums: Vec<Vec<f64>> = chains.iter().map(|(c, _)| cumulative_lengths(c)).collect();
     let edges = |c: &[Point], closed: bool| {
         if closed {
@@ -147,27 +151,39 @@ pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
             if (a.0 - b.0).abs() > 64 || (a.1 - b.1).abs() > 64 {
                 // A long edge: listed in the cells of its ends only (long edges lie apart
                 // from everything but their ends' neighbourhoods at icon densities).
-                grid.entry(a).or_default().push((ci, e));
-                grid.entry(b).or_default().push((ci, e));
+                list(a, ci, e);
+                list(b, ci, e);
                 continue;
             }
             for x in a.0.min(b.0)..=a.0.max(b.0) {
                 for y in a.1.min(b.1)..=a.1.max(b.1) {
-                    grid.entry((x, y)).or_default().push((ci, e));
+                    list((x, y), ci, e);
                 }
             }
         }
     }
+    grid.sort_unstable_by_key(|g| g.0);
+    // Where each cell's run of the sorted list starts and ends.
+    let mut runs: HashMap<(i64, i64), (u32, u32)> = HashMap::default();
+    for (k, g) in grid.iter().enumerate() {
+        runs.entry(g.0).or_insert((k as u32, k as u32)).1 = k as u32 + 1;
+    }
+    // The edges listed in cells x0..=x1 of row y.
+    let (runs, grid) = (&runs, &grid);
+    let row = |y: i64, x0: i64, x1: i64| {
+        (x0..=x1)
+            .filter_map(move |x| runs.get(&(y, x)))
+            .flat_map(|&(lo, hi)| &grid[lo as usize..hi as usize])
+            .map(|&(_, c, e)| (c as usize, e as usize))
+    };
     use kurbo::ParamCurveNearest;
     for (ci, &(c, closed)) in chains.iter().enumerate() {
         let total = cums[ci].last().copied().unwrap_or(0.0);
         for (i, &p) in c.iter().enumerate() {
             let (cx, cy) = cell(p);
-            let near = (cx - 1..=cx + 1)
-                .flat_map(|x| (cy - 1..=cy + 1).map(move |y| (x, y)))
-                .filter_map(|k| grid.get(&k))
-                .flatten()
-                .any(|&(cj, e)| {
+            let near = (cy - 1..=cy + 1)
+                .flat_map(|y| row(y, cx - 1, cx + 1))
+                .any(|(cj, e)| {
                     let d = chains[cj].0;
                     let (a, b) = (d[e], d[(e + 1) % d.len()]);
                     if cj == ci {
