@@ -11,8 +11,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let usage = "usage: stages A.svg B.svg POINTS";
     let n: usize = args.get(2).ok_or(usage)?.parse()?;
     let t0 = Instant::now();
-    let a = input::load(args.first().ok_or(usage)?.as_ref())?;
-    let mut b = input::load(args.get(1).ok_or(usage)?.as_ref())?;
+    let (fa, fb) = (args.first().ok_or(usage)?, args.get(1).ok_or(usage)?);
+    // As the command line tool reads them: both at once.
+    let (a, b) = rayon::join(|| input::load(fa.as_ref()), || input::load(fb.as_ref()));
+    let (a, mut b) = (a?, b?);
     let vb = input::place(&a, &mut b);
     let t1 = Instant::now();
     let options = Options {

@@ -155,8 +155,9 @@ fn run(args: &Args) -> Result<(), Error> {
         None if args.points >= 8 => Density::Points(args.points),
         None => return Err(Error::Usage("--points must be at least 8".into())),
     };
-    let a = input::load(&args.from)?;
-    let mut b = input::load(&args.to)?;
+    // Both files at once, one per core; the source's error, if both fail, is the one told.
+    let (a, b) = rayon::join(|| input::load(&args.from), || input::load(&args.to));
+    let (a, mut b) = (a?, b?);
     if !args.quiet {
         for d in [&a, &b] {
             for w in &d.warnings {
