@@ -373,24 +373,37 @@ fn chain_crossings(full: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, u
 
 /// The crossing edge pairs of a chain without repeated vertices.
 fn runs_crossings(chain: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, usize)>> {
-    // Swept in the turned axes of [`sweep_axes`] (vertical runs would make it quadratic).
+    /// An edge's box in the turned axes of [`sweep_axes`] (vertical runs would make the sweep
+    /// quadratic), and its index.
+    #[derive(Clone, Copy)]
+    struct Edge {
+        x0: f64,
+        x1: f64,
+        y0: f64,
+        y1: f64,
+        k: usize,
+    }
     let turned: Vec<Point> = chain.iter().map(|&p| sweep_axes(p)).collect();
-    let mut edges: Vec<usize> = (0..chain.len().saturating_sub(1)).collect();
-    let lo = |k: usize| turned[k].x.min(turned[k + 1].x);
-    edges.sort_unstable_by(|&a, &b| lo(a).total_cmp(&lo(b)));
+    let mut edges: Vec<Edge> = turned
+        .windows(2)
+        .enumerate()
+        .map(|(k, w)| Edge {
+            x0: w[0].x.min(w[1].x),
+            x1: w[0].x.max(w[1].x),
+            y0: w[0].y.min(w[1].y),
+            y1: w[0].y.max(w[1].y),
+            k,
+        })
+        .collect();
+    edges.sort_unstable_by_key(|e| ordered_bits(e.x0));
     let mut found = Vec::new();
-    for (n, &a) in edges.iter().enumerate() {
-        let (a1, a2) = (turned[a], turned[a + 1]);
-        let hi = a1.x.max(a2.x);
-        for &b in &edges[n + 1..] {
-            if lo(b) > hi {
+    for (n, ea) in edges.iter().enumerate() {
+        for eb in &edges[n + 1..] {
+            if eb.x0 > ea.x1 {
                 break;
             }
-            let (b1, b2) = (turned[b], turned[b + 1]);
-            if a.abs_diff(b) < 2
-                || a1.y.max(a2.y) < b1.y.min(b2.y)
-                || b1.y.max(b2.y) < a1.y.min(a2.y)
-            {
+            let (a, b) = (ea.k, eb.k);
+            if a.abs_diff(b) < 2 || ea.y1 < eb.y0 || eb.y1 < ea.y0 {
                 continue;
             }
             let (a1, a2, b1, b2) = (chain[a], chain[a + 1], chain[b], chain[b + 1]);
