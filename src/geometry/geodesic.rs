@@ -2,7 +2,8 @@
 //!
 //! The shortest path between two vertices of a simple polygon runs through the unique chain of
 //! triangles ("sleeve") between them; the funnel algorithm (Lee and Preparata 1984, in the
-//! "simple stupid funnel" form of Mononen 2010) pulls it taut through the sleeve's portals.
+//! deque form that takes each portal point in and out once) pulls it taut through the sleeve's
+//! portals.
 
 use super::polygon::{cross, signed_area};
 use super::Point;
@@ -791,8 +792,6 @@ impl Ord for Node {
     }
 }
 
-/// The simple stupid funnel over portals given as (left, right); the first and last portals
-/// are the degenerate start and end points.
 /// The funnel vertex F[at] that point `c` beyond the funnel's portal is reached through: past
 /// the left chain's edges F[j+1] → F[j] that `c` lies left of, or the right chain's edges
 /// F[j] → F[j+1] that it lies right of, or else the apex. Along each chain from the apex, the
@@ -836,42 +835,47 @@ fn tangent(
     apex
 }
 
+/// The shortest path through portals given as (left, right); the first and last portals are
+/// the degenerate start and end points.
 fn string_pull(portals: &[(Point, Point)]) -> Vec<Point> {
     let mut path = vec![portals[0].0];
-    let (mut apex, mut left, mut right) = (portals[0].0, portals[0].0, portals[0].1);
-    let (mut li, mut ri) = (0usize, 0usize);
-    let mut i = 1;
-    while i < portals.len() {
-        let (pl, pr) = portals[i];
-        // Tighten the right side.
-        if cross(apex, right, pr) >= 0.0 {
-            if apex == right || cross(apex, left, pr) < 0.0 {
-                right = pr;
-                ri = i;
-            } else {
-                path.push(left);
-                apex = left;
-                right = apex;
-                ri = li;
-                i = li + 1;
-                continue;
+    // The funnel: its left chain from the tip to the apex, the apex at `apex`, then its right
+    // chain from the apex to the tip. A point added to one side first takes off that side's
+    // tip edges it lies beyond; once that side is down to the apex, the apex moves along the
+    // other side while the point lies beyond that side's first edge, each apex passed a corner
+    // of the path. Every point goes in and out of the funnel once: linear in the portals.
+    let mut f: VecDeque<Point> = VecDeque::from([portals[0].0]);
+    let mut apex = 0usize;
+    for &(pl, pr) in &portals[1..] {
+        // The right side (a point already its tip, or the apex, changes nothing).
+        if f.back() != Some(&pr) {
+            while f.len() > apex + 1 && cross(f[f.len() - 2], f[f.len() - 1], pr) >= 0.0 {
+                f.pop_back();
             }
-        }
-        // Tighten the left side.
-        if cross(apex, left, pl) <= 0.0 {
-            if apex == left || cross(apex, right, pl) > 0.0 {
-                left = pl;
-                li = i;
-            } else {
-                path.push(right);
-                apex = right;
-                left = apex;
-                li = ri;
-                i = ri + 1;
-                continue;
+            if f.len() == apex + 1 {
+                while apex > 0 && cross(f[apex], f[apex - 1], pr) >= 0.0 {
+                    path.push(f[apex - 1]);
+                    f.pop_back();
+                    apex -= 1;
+                }
             }
+            f.push_back(pr);
         }
-        i += 1;
+        // The left side.
+        if f.front() != Some(&pl) {
+            while apex > 0 && cross(f[1], f[0], pl) <= 0.0 {
+                f.pop_front();
+                apex -= 1;
+            }
+            if apex == 0 {
+                while f.len() > 1 && cross(f[0], f[1], pl) <= 0.0 {
+                    path.push(f[1]);
+                    f.pop_front();
+                }
+            }
+            f.push_front(pl);
+            apex += 1;
+        }
     }
     let end = portals[portals.len() - 1].0;
     if path.last() != Some(&end) {
@@ -901,6 +905,83 @@ mod tests {
         .iter()
         .map(|&(x, y)| Point::new(x, y))
         .collect()
+    }
+
+    /// The simple stupid funnel, which restarts from the apex each time it moves (quadratic in
+    /// the worst case): the reference the linear funnel must agree with.
+    fn simple_stupid_funnel(portals: &[(Point, Point)]) -> Vec<Point> {
+        let mut path = vec![portals[0].0];
+        let (mut apex, mut left, mut right) = (portals[0].0, portals[0].0, portals[0].1);
+        let (mut li, mut ri) = (0usize, 0usize);
+        let mut i = 1;
+        while i < portals.len() {
+            let (pl, pr) = portals[i];
+            // Tighten the right side.
+            if cross(apex, right, pr) >= 0.0 {
+                if apex == right || cross(apex, left, pr) < 0.0 {
+                    right = pr;
+                    ri = i;
+                } else {
+                    path.push(left);
+                    apex = left;
+                    right = apex;
+                    ri = li;
+                    i = li + 1;
+                    continue;
+                }
+            }
+            // Tighten the left side.
+            if cross(apex, left, pl) <= 0.0 {
+                if apex == left || cross(apex, right, pl) > 0.0 {
+                    left = pl;
+                    li = i;
+                } else {
+                    path.push(right);
+                    apex = right;
+                    left = apex;
+                    li = ri;
+                    i = ri + 1;
+                    continue;
+                }
+            }
+            i += 1;
+        }
+        let end = portals[portals.len() - 1].0;
+        if path.last() != Some(&end) {
+            path.push(end);
+        }
+        path
+    }
+
+    #[test]
+    fn the_linear_funnel_finds_the_simple_stupid_funnels_paths() {
+        for ring in bendy_shapes() {
+            let t = Triangulation::new(&ring).expect("triangulates");
+            let n = ring.len();
+            let mut bends = 0;
+            for a in (0..n).step_by(5) {
+                for b in (a + 1..n).step_by(9) {
+                    let (a_in, b_in) = (t.around[a][0], t.around[b][0]);
+                    let sleeve = t.tree_sleeve(a_in, b_in, usize::MAX).ok().unwrap();
+                    let mut portals = vec![(ring[a], ring[a])];
+                    for w in sleeve.windows(2) {
+                        let tri = t.tris[w[0]];
+                        let e = (0..3).find(|&e| t.nbr[w[0]][e] == w[1]).unwrap();
+                        portals.push((t.pts[tri[(e + 1) % 3]], t.pts[tri[e]]));
+                    }
+                    portals.push((ring[b], ring[b]));
+                    // (Both as their callers take them: points repeated in a row once.)
+                    let (mut got, mut want) =
+                        (string_pull(&portals), simple_stupid_funnel(&portals));
+                    got.dedup();
+                    want.dedup();
+                    assert_eq!(got, want, "{a} -> {b}");
+                    bends += want.len() - 2;
+                }
+            }
+            // The spiral and the frame bend their paths round many corners.
+            assert!(n < 100 || bends > 1000, "only {bends} bends");
+        }
     }
 
     #[test]
