@@ -37,6 +37,55 @@ pub struct Triangulation {
     /// that a sleeve costs its own length, not a search of the whole triangulation.
     parent: Vec<usize>,
     depth: Vec<u32>,
+    /// The triangles' boxes for [`Self::locate`], built at its first call.
+    boxes: std::sync::OnceLock<Boxes>,
+}
+
+/// Twice the area below which a triangle counts as flat (its barycentric coordinates are not
+/// worked out from it).
+const FLAT: f64 = 1e-300;
+
+/// The triangles' boxes (grown a little) in an R-tree, for [`Triangulation::locate`].
+#[derive(Clone, Debug)]
+struct Boxes {
+    tree:
+        rstar::RTree<rstar::primitives::GeomWithData<rstar::primitives::Rectangle<[f64; 2]>, u32>>,
+    /// The flat triangles, tried wherever the point is.
+    flat: Vec<u32>,
+}
+
+impl Boxes {
+    /// Barycentric coordinates of at least −ε keep a point within its triangle scaled by
+    /// 1 + 3ε about its centroid, so boxes grown by 10⁻⁵ of their size hold every triangle
+    /// that [`Triangulation::locate`] can accept, rounding included.
+    const GROW: f64 = 1e-5;
+
+    fn new(pts: &[Point], tris: &[[usize; 3]]) -> Boxes {
+        let boxes = tris
+            .iter()
+            .enumerate()
+            .map(|(t, tri)| {
+                let [a, b, c] = tri.map(|v| pts[v]);
+                let (x0, x1) = (a.x.min(b.x).min(c.x), a.x.max(b.x).max(c.x));
+                let (y0, y1) = (a.y.min(b.y).min(c.y), a.y.max(b.y).max(c.y));
+                let g = Self::GROW * (x1 - x0).max(y1 - y0);
+                let r =
+                    rstar::primitives::Rectangle::from_corners([x0 - g, y0 - g], [x1 + g, y1 + g]);
+                rstar::primitives::GeomWithData::new(r, t as u32)
+            })
+            .collect();
+        let flat = (0..tris.len() as u32)
+            .filter(|&t| {
+                let [a, b, c] = tris[t as usize].map(|v| pts[v]);
+                let area = cross(a, b, c);
+                area.is_nan() || area < FLAT
+            })
+            .collect();
+        Boxes {
+            tree: rstar::RTree::bulk_load(boxes),
+            flat,
+        }
+    }
 }
 
 impl Triangulation {
@@ -93,6 +142,7 @@ impl Triangulation {
             around,
             parent,
             depth,
+            boxes: std::sync::OnceLock::new(),
         })
     }
 
@@ -517,13 +567,27 @@ impl Triangulation {
     }
 
     /// The triangle that contains `p` (its boundary included, within rounding), if any.
+    ///
+    /// Of the triangles whose barycentric coordinates of `p` are all at least −10⁻⁶, the one
+    /// whose smallest is largest (the first on a tie). Only the triangles whose boxes hold `p`,
+    /// and those too flat for their coordinates to mean anything, are tried.
     pub fn locate(&self, p: Point) -> Option<usize> {
+        let boxes = self.boxes.get_or_init(|| Boxes::new(&self.pts, &self.tris));
+        let near = boxes.tree.locate_all_at_point(&[p.x, p.y]).map(|g| g.data);
+        self.most_inside(
+            p,
+            near.chain(boxes.flat.iter().copied()).map(|t| t as usize),
+        )
+    }
+
+    /// [`Self::locate`] among the triangles `candidates`.
+    fn most_inside(&self, p: Point, candidates: impl Iterator<Item = usize>) -> Option<usize> {
         let mut best: Option<(f64, usize)> = None;
-        for (i, t) in self.tris.iter().enumerate() {
-            let [a, b, c] = t.map(|v| self.pts[v]);
-            let area = cross(a, b, c).max(1e-300);
+        for i in candidates {
+            let [a, b, c] = self.tris[i].map(|v| self.pts[v]);
+            let area = cross(a, b, c).max(FLAT);
             let w = cross(a, b, p).min(cross(b, c, p)).min(cross(c, a, p)) / area;
-            if w >= -1e-6 && best.is_none_or(|(bw, _)| w > bw) {
+            if w >= -1e-6 && best.is_none_or(|(bw, bi)| w > bw || (w == bw && i < bi)) {
                 best = Some((w, i));
             }
         }
@@ -981,6 +1045,35 @@ mod tests {
             }
             // The spiral and the frame bend their paths round many corners.
             assert!(n < 100 || bends > 1000, "only {bends} bends");
+        }
+    }
+
+    #[test]
+    fn the_grid_locates_as_a_search_of_every_triangle() {
+        for ring in bendy_shapes() {
+            let t = Triangulation::new(&ring).expect("triangulates");
+            let mut points: Vec<Point> = ring.clone();
+            for (k, &p) in ring.iter().enumerate() {
+                let q = ring[(k + 1) % ring.len()];
+                points.extend([p.midpoint(q), p.lerp(q, 1e-9), p.lerp(q, -1e-3)]);
+            }
+            points.extend(
+                t.triangles()
+                    .map(|[a, b, c]| ((a.to_vec2() + b.to_vec2() + c.to_vec2()) / 3.0).to_point()),
+            );
+            // A lattice over the box and beyond it.
+            for i in -5..=105 {
+                for j in -5..=105 {
+                    points.push(Point::new(-20.0 + 2.5 * i as f64, -20.0 + 2.5 * j as f64));
+                }
+            }
+            let mut found = 0;
+            for p in points {
+                let want = t.most_inside(p, 0..t.tris.len());
+                assert_eq!(t.locate(p), want, "{p:?}");
+                found += usize::from(want.is_some());
+            }
+            assert!(found > ring.len(), "only {found} points inside");
         }
     }
 
