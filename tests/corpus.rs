@@ -315,6 +315,29 @@ fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
     assert!(svgmorph::Morph::new(&frame, &disc, &strict).is_err());
 }
 
+#[test]
+fn a_finely_drawn_pair_morphs_at_the_default_density() {
+    // A disc and a five-pointed star crossing it, 20,000 vertices each, resampled to about
+    // 500: where the outlines cross, their vertices a fraction of the spacing apart are all
+    // pinned, and must not take the pieces of the arcs between the crossings.
+    let ring = |radius: &dyn Fn(f64) -> f64| -> Ring {
+        (0..20_000)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / 20_000.0;
+                let r = radius(t);
+                Point::new(100.0 + r * t.cos(), 100.0 + r * t.sin())
+            })
+            .collect()
+    };
+    let disc = vec![vec![ring(&|_| 50.0)]];
+    let star = vec![vec![ring(&|t| 50.0 + 22.0 * (5.0 * t + 0.3).sin())]];
+    for (a, b) in [(&disc, &star), (&star, &disc)] {
+        let s = measured(a, b);
+        assert_eq!(s.self_intersecting, 0, "{s:?}");
+        assert!(s.min_core_coverage > 0.99, "{s:?}");
+    }
+}
+
 fn corpus(path: &str) -> std::path::PathBuf {
     common::corpus().join(path)
 }

@@ -68,9 +68,33 @@ pub fn resample_chain_to_pinned(chain: &[Point], pieces: usize, pins: &Pins) -> 
         .map(|w| chain_length(&chain[w[0]..=w[1]]))
         .collect();
     let total: f64 = lens.iter().sum::<f64>().max(1e-300);
-    let pieces = pieces.max(lens.len());
+    // Where runs shorter than a piece are over half as many as the pieces (pins closer than
+    // the spacing, where a finely drawn outline runs beside another), each gets one piece on
+    // top of the other runs' share: counted against `pieces`, they would leave the long runs
+    // a piece or two each.
+    let short = |l: f64| l * (pieces as f64) < total;
+    let n_short = lens.iter().filter(|&&l| short(l)).count();
+    let crowded = 2 * n_short > pieces;
+    let short = |l: f64| crowded && short(l);
+    let long_total: f64 = lens.iter().filter(|&&l| !short(l)).sum::<f64>().max(1e-300);
+    let pieces = if crowded {
+        let long_runs = lens.len() - n_short;
+        let long_pieces = (pieces as f64 * long_total / total).round() as usize;
+        n_short + long_pieces.max(long_runs)
+    } else {
+        pieces.max(lens.len())
+    };
     let extra = pieces - lens.len();
-    let share: Vec<f64> = lens.iter().map(|l| extra as f64 * l / total).collect();
+    let share: Vec<f64> = lens
+        .iter()
+        .map(|&l| {
+            if short(l) {
+                0.0
+            } else {
+                extra as f64 * l / long_total
+            }
+        })
+        .collect();
     let mut counts: Vec<usize> = share.iter().map(|s| 1 + s.floor() as usize).collect();
     let mut order: Vec<usize> = (0..lens.len()).collect();
     order.sort_by(|&a, &b| (share[b] - share[b].floor()).total_cmp(&(share[a] - share[a].floor())));
@@ -272,6 +296,30 @@ mod tests {
             let d = w[0].distance(w[1]);
             assert!((0.8..=1.3).contains(&d), "spacing {d}");
         }
+    }
+
+    #[test]
+    fn pins_crowded_at_the_ends_leave_the_middle_its_share() {
+        // A chain 0..30 drawn every 0.01, its first and last 0.5 pinned (as where a finely
+        // drawn outline crosses another): 100 pinned runs, asked for 30 pieces in all.
+        let chain: Vec<Point> = (0..=3000)
+            .map(|i| Point::new(i as f64 * 0.01, 0.0))
+            .collect();
+        let pins: Pins = chain
+            .iter()
+            .filter(|p| p.x <= 0.5 || p.x >= 29.5)
+            .map(|&p| bits(p))
+            .collect();
+        let r = resample_chain_to_pinned(&chain, 30, &pins);
+        let widest = r
+            .windows(2)
+            .map(|w| w[0].distance(w[1]))
+            .fold(0.0, f64::max);
+        assert!(
+            widest < 1.1,
+            "a piece {widest} long of a chain asked for pieces of 1"
+        );
+        assert!(pins.iter().all(|p| r.iter().any(|&q| bits(q) == *p)));
     }
 
     #[test]
