@@ -2,6 +2,7 @@
 
 use super::{Point, Region, Ring};
 use kurbo::{Rect, Vec2};
+use std::ops::ControlFlow;
 
 /// Twice the signed area of the triangle (a, b, c): positive when c lies left of a→b in a y-up frame.
 pub fn cross(a: Point, b: Point, c: Point) -> f64 {
@@ -175,14 +176,10 @@ pub fn rounding_tolerance<'a>(points: impl IntoIterator<Item = &'a Point>) -> f6
 
 /// [`crossing_pairs_up_to`] with the [`rounding_tolerance`] given (known to the caller).
 pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
-    /// An edge as the sweep reads it: its box in the sweep's axes ([`sweep_axes`]), its ends,
-    /// and where it is in its ring's edge list (to tell neighbours apart).
+    /// What the sweep keeps of an edge: its ends, and where it is in its ring's edge list (to
+    /// tell neighbours apart).
     #[derive(Clone, Copy)]
     struct Edge {
-        x0: f64,
-        x1: f64,
-        y0: f64,
-        y1: f64,
         a: Point,
         b: Point,
         ring: u32,
@@ -191,7 +188,7 @@ pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeR
         from: u32,
         to: u32,
     }
-    let mut edges: Vec<Edge> = Vec::with_capacity(rings.iter().map(Vec::len).sum());
+    let mut edges: Vec<Swept<Edge>> = Vec::with_capacity(rings.iter().map(Vec::len).sum());
     for (ri, ring) in rings.iter().enumerate() {
         let kept = dedup_indices(ring, tol);
         let n = kept.len();
@@ -201,12 +198,7 @@ pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeR
         for k in 0..n {
             let (from, to) = (kept[k], kept[(k + 1) % n]);
             let (a, b) = (ring[from], ring[to]);
-            let (ua, ub) = (sweep_axes(a), sweep_axes(b));
-            edges.push(Edge {
-                x0: ua.x.min(ub.x),
-                x1: ua.x.max(ub.x),
-                y0: ua.y.min(ub.y),
-                y1: ua.y.max(ub.y),
+            let edge = Edge {
                 a,
                 b,
                 ring: ri as u32,
@@ -214,9 +206,59 @@ pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeR
                 n: n as u32,
                 from: from as u32,
                 to: to as u32,
-            });
+            };
+            edges.push(Swept::new(a, b, edge));
         }
     }
+    let as_ref = |e: &Edge| EdgeRef {
+        ring: e.ring as usize,
+        from: e.from as usize,
+        to: e.to as usize,
+    };
+    let mut found = Vec::new();
+    sweep_pairs(edges, |ea, eb| {
+        if ea.ring == eb.ring && ((ea.k + 1) % ea.n == eb.k || (eb.k + 1) % ea.n == ea.k) {
+            return ControlFlow::Continue(());
+        }
+        if segments_cross_eps(ea.a, ea.b, eb.a, eb.b, tol) {
+            found.push((as_ref(ea), as_ref(eb)));
+            if found.len() >= cap {
+                return ControlFlow::Break(());
+            }
+        }
+        ControlFlow::Continue(())
+    });
+    found
+}
+
+/// An edge's box in the sweep's own axes ([`sweep_axes`]), with what the caller keeps of it.
+#[derive(Clone, Copy)]
+struct Swept<T> {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    item: T,
+}
+
+impl<T> Swept<T> {
+    /// The edge from `a` to `b` (in the drawing's axes).
+    fn new(a: Point, b: Point, item: T) -> Swept<T> {
+        let (ua, ub) = (sweep_axes(a), sweep_axes(b));
+        Swept {
+            x0: ua.x.min(ub.x),
+            x1: ua.x.max(ub.x),
+            y0: ua.y.min(ub.y),
+            y1: ua.y.max(ub.y),
+            item,
+        }
+    }
+}
+
+/// The sweep both crossing counts share: `visit` sees every pair of edges whose boxes
+/// overlap, each pair once, ordered by where their boxes start (ties in the order given),
+/// until it breaks.
+fn sweep_pairs<T: Copy>(edges: Vec<Swept<T>>, mut visit: impl FnMut(&T, &T) -> ControlFlow<()>) {
     // Sorted by a key that orders like x0 and is small to move about (a NaN sorts to an end
     // and crosses nothing); then the edges are put in that order once.
     let mut keys: Vec<(u64, u32)> = edges
@@ -225,13 +267,7 @@ pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeR
         .map(|(i, e)| (ordered_bits(e.x0), i as u32))
         .collect();
     keys.sort_unstable();
-    let edges: Vec<Edge> = keys.iter().map(|&(_, i)| edges[i as usize]).collect();
-    let as_ref = |e: &Edge| EdgeRef {
-        ring: e.ring as usize,
-        from: e.from as usize,
-        to: e.to as usize,
-    };
-    let mut found = Vec::new();
+    let edges: Vec<Swept<T>> = keys.iter().map(|&(_, i)| edges[i as usize]).collect();
     for (i, ea) in edges.iter().enumerate() {
         for eb in &edges[i + 1..] {
             if eb.x0 > ea.x1 {
@@ -240,18 +276,11 @@ pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeR
             if ea.y1 < eb.y0 || eb.y1 < ea.y0 {
                 continue;
             }
-            if ea.ring == eb.ring && ((ea.k + 1) % ea.n == eb.k || (eb.k + 1) % ea.n == ea.k) {
-                continue;
-            }
-            if segments_cross_eps(ea.a, ea.b, eb.a, eb.b, tol) {
-                found.push((as_ref(ea), as_ref(eb)));
-                if found.len() >= cap {
-                    return found;
-                }
+            if visit(&ea.item, &eb.item).is_break() {
+                return;
             }
         }
     }
-    found
 }
 
 /// A point in the sweep's own axes, turned by about 29° from the drawing's: drawings are full
@@ -373,49 +402,27 @@ fn chain_crossings(full: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, u
 
 /// The crossing edge pairs of a chain without repeated vertices.
 fn runs_crossings(chain: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, usize)>> {
-    /// An edge's box in the turned axes of [`sweep_axes`] (vertical runs would make the sweep
-    /// quadratic), and its index.
-    #[derive(Clone, Copy)]
-    struct Edge {
-        x0: f64,
-        x1: f64,
-        y0: f64,
-        y1: f64,
-        k: usize,
-    }
-    let turned: Vec<Point> = chain.iter().map(|&p| sweep_axes(p)).collect();
-    let mut edges: Vec<Edge> = turned
+    let edges: Vec<Swept<usize>> = chain
         .windows(2)
         .enumerate()
-        .map(|(k, w)| Edge {
-            x0: w[0].x.min(w[1].x),
-            x1: w[0].x.max(w[1].x),
-            y0: w[0].y.min(w[1].y),
-            y1: w[0].y.max(w[1].y),
-            k,
-        })
+        .map(|(k, w)| Swept::new(w[0], w[1], k))
         .collect();
-    edges.sort_unstable_by_key(|e| ordered_bits(e.x0));
     let mut found = Vec::new();
-    for (n, ea) in edges.iter().enumerate() {
-        for eb in &edges[n + 1..] {
-            if eb.x0 > ea.x1 {
-                break;
-            }
-            let (a, b) = (ea.k, eb.k);
-            if a.abs_diff(b) < 2 || ea.y1 < eb.y0 || eb.y1 < ea.y0 {
-                continue;
-            }
-            let (a1, a2, b1, b2) = (chain[a], chain[a + 1], chain[b], chain[b + 1]);
-            if segments_cross_eps(a1, a2, b1, b2, tol) {
-                found.push((a.min(b), a.max(b)));
-                if found.len() > cap {
-                    return None;
-                }
-            }
+    let mut over = false;
+    sweep_pairs(edges, |&a, &b| {
+        if a.abs_diff(b) >= 2
+            && segments_cross_eps(chain[a], chain[a + 1], chain[b], chain[b + 1], tol)
+        {
+            found.push((a.min(b), a.max(b)));
+            over = found.len() > cap;
         }
-    }
-    Some(found)
+        if over {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    });
+    (!over).then_some(found)
 }
 
 /// Turning angle at `b` between the edges a→b and b→c, in radians within [0, π].
