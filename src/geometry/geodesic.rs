@@ -1184,6 +1184,30 @@ mod tests {
     }
 
     #[test]
+    fn counting_a_sleeve_gives_the_length_of_the_sleeve_built() {
+        let mut counted = 0;
+        for ring in bendy_shapes() {
+            let t = Triangulation::new(&ring).expect("triangulates");
+            let n = ring.len();
+            for a in (0..n).filter(|&v| !t.around[v].is_empty()) {
+                for b in (0..n).step_by(3).filter(|&v| !t.around[v].is_empty()) {
+                    let mut unlimited = usize::MAX;
+                    let built = t.trimmed_sleeve(a, b, &mut unlimited).map(|s| s.len());
+                    match t.trimmed_sleeve_len(a, b, usize::MAX) {
+                        Ok(Some(len)) => {
+                            assert_eq!(Some(len), built, "{a} -> {b}");
+                            counted += 1;
+                        }
+                        Ok(None) => assert!(built.is_some(), "{a} -> {b}"),
+                        Err(_) => assert_eq!(built, None, "{a} -> {b}"),
+                    }
+                }
+            }
+        }
+        assert!(counted > 10_000, "only {counted} sleeves counted");
+    }
+
+    #[test]
     fn the_shortest_path_tree_gives_every_vertex_its_shortest_path() {
         for ring in bendy_shapes() {
             let t = Triangulation::new(&ring).expect("triangulates");
