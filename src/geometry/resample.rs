@@ -72,28 +72,23 @@ pub fn resample_chain_to_pinned(chain: &[Point], pieces: usize, pins: &Pins) -> 
     // the spacing, where a finely drawn outline runs beside another), each gets one piece on
     // top of the other runs' share: counted against `pieces`, they would leave the long runs
     // a piece or two each.
-    let short = |l: f64| l * (pieces as f64) < total;
-    let n_short = lens.iter().filter(|&&l| short(l)).count();
-    let crowded = 2 * n_short > pieces;
-    let short = |l: f64| crowded && short(l);
-    let long_total: f64 = lens.iter().filter(|&&l| !short(l)).sum::<f64>().max(1e-300);
-    let pieces = if crowded {
-        let long_runs = lens.len() - n_short;
-        let long_pieces = (pieces as f64 * long_total / total).round() as usize;
-        n_short + long_pieces.max(long_runs)
+    let short: Vec<bool> = lens.iter().map(|&l| l * (pieces as f64) < total).collect();
+    let n_short = short.iter().filter(|&&s| s).count();
+    let on_top: Vec<bool> = short.iter().map(|&s| s && 2 * n_short > pieces).collect();
+    let shared: f64 = (lens.iter().zip(&on_top))
+        .filter(|(_, &top)| !top)
+        .map(|(l, _)| l)
+        .sum::<f64>()
+        .max(1e-300);
+    let pieces = if on_top.contains(&true) {
+        let long_pieces = (pieces as f64 * shared / total).round() as usize;
+        n_short + long_pieces.max(lens.len() - n_short)
     } else {
         pieces.max(lens.len())
     };
     let extra = pieces - lens.len();
-    let share: Vec<f64> = lens
-        .iter()
-        .map(|&l| {
-            if short(l) {
-                0.0
-            } else {
-                extra as f64 * l / long_total
-            }
-        })
+    let share: Vec<f64> = (lens.iter().zip(&on_top))
+        .map(|(&l, &top)| if top { 0.0 } else { extra as f64 * l / shared })
         .collect();
     let mut counts: Vec<usize> = share.iter().map(|s| 1 + s.floor() as usize).collect();
     let mut order: Vec<usize> = (0..lens.len()).collect();
