@@ -1049,7 +1049,7 @@ mod tests {
     }
 
     #[test]
-    fn the_grid_locates_as_a_search_of_every_triangle() {
+    fn locating_by_boxes_finds_what_a_search_of_every_triangle_finds() {
         for ring in bendy_shapes() {
             let t = Triangulation::new(&ring).expect("triangulates");
             let mut points: Vec<Point> = ring.clone();
