@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates the pictures of the README from the examples and the shared corpus.
+# Regenerates the pictures of the README from the examples and the corpus in tests/corpus.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-C=../shared/corpus
+C=tests/corpus
 cargo run --release --quiet --example filmstrip -- docs/filmstrip.png \
   examples/square.svg examples/square-spiral.svg \
   examples/body.svg examples/tentacles.svg \

@@ -1,4 +1,4 @@
-//! Prints the quality measures of the corpus pairs (../shared/corpus/pairs.json), per pair and
+//! Prints the quality measures of the corpus pairs (tests/corpus/pairs.json by default), per pair and
 //! as mean and worst per category, for each method.
 //!
 //! `cargo run --release --example report -- [CORPUS_DIR] [--method M] [--paths P] [--all]
@@ -37,7 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             !a.starts_with("--") && (*i == 0 || !flags_with_values.contains(&args[i - 1].as_str()))
         })
         .map(|(_, a)| a.clone())
-        .unwrap_or_else(|| "../shared/corpus".into());
+        .unwrap_or_else(|| "tests/corpus".into());
     let thresholds = value("--write-thresholds");
     let all = args.iter().any(|a| a == "--all") || thresholds.is_some();
     let methods: Vec<(&str, Method)> = match value("--method") {

@@ -24,7 +24,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .enumerate()
         .find(|&(i, a)| !a.starts_with("--") && (i == 0 || args[i - 1] != "--pairs"))
         .map_or(Ok(10), |(_, a)| a.parse())?;
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root =
+        std::env::var_os("CARGO_MANIFEST_DIR").map_or_else(|| PathBuf::from("."), PathBuf::from);
     let pairs_dir = args
         .iter()
         .position(|a| a == "--pairs")
@@ -44,7 +45,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .collect()
         }
         None => {
-            let files = files::svg_files(&root.join("../shared/corpus/resvg-tests"));
+            let files = files::svg_files(&root.join("tests/corpus/resvg-tests"));
             let disc = root.join("tests/data/disc.svg");
             files.iter().map(|f| (f.clone(), disc.clone())).collect()
         }

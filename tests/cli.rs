@@ -451,8 +451,7 @@ fn writing_to_a_device_writes_through_it() {
 }
 
 fn data(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
+    common::data("tests/data")
         .join(name)
         .to_string_lossy()
         .into_owned()

@@ -201,10 +201,7 @@ fn a_part_round_the_core_is_scored_as_it_is_drawn() {
     // untangling removes; scored with them left in, they lost to Projection, which let the
     // whole disc go bare (core coverage 0.035).
     let a = corpus("resvg-tests/masking/clipPath/clip-path-with-transform.svg");
-    let mut b = svgmorph::input::load(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/disc.svg"),
-    )
-    .unwrap();
+    let mut b = svgmorph::input::load(&common::data("tests/data/disc.svg")).unwrap();
     let a = svgmorph::input::load(&a).unwrap();
     svgmorph::input::place(&a, &mut b);
     let s = measured(&a.region, &b.region);

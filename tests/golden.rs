@@ -30,9 +30,7 @@ const CASES: [(&str, &str, &str); 3] = [
 ];
 
 fn reference(name: &str, t: f64) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden")
-        .join(format!("{name}-{:03}.png", (t * 100.0).round() as u32))
+    common::data("tests/golden").join(format!("{name}-{:03}.png", (t * 100.0).round() as u32))
 }
 
 fn diff_image(want: &Pixmap, got: &Pixmap) -> Pixmap {
@@ -97,7 +95,7 @@ fn frames_match_their_references() {
                 .filter(|(a, b)| channel_diff(**a, **b) > 1)
                 .count();
             if bad > 0 || (want.width(), want.height()) != (got.width(), got.height()) {
-                let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/golden-diff");
+                let dir = common::root().join("target/golden-diff");
                 std::fs::create_dir_all(&dir).unwrap();
                 let out = dir.join(path.file_name().unwrap());
                 diff_image(&want, &got).save_png(&out).unwrap();

@@ -10,8 +10,7 @@ use svgmorph::{input, Method, Morph, Options};
 
 #[test]
 fn growth_and_curled_pairs_do_not_get_worse() {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/quality-thresholds.json");
+    let path = common::data("tests/quality-thresholds.json");
     let text = std::fs::read_to_string(&path).expect("the thresholds file");
     let limits: serde_json::Value = serde_json::from_str(&text).expect("thresholds are JSON");
     let pairs: Vec<_> = common::pairs()

@@ -99,7 +99,7 @@ fn every_resvg_test_file_morphs_or_fails_cleanly() {
         "the resvg corpus is missing ({} files)",
         files.len()
     );
-    let disc = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/disc.svg");
+    let disc = common::data("tests/data/disc.svg");
     let start = Instant::now();
     let chunks: Vec<Vec<PathBuf>> = files
         .chunks(files.len().div_ceil(2))
@@ -160,10 +160,7 @@ fn every_resvg_test_file_morphs_or_fails_cleanly() {
 fn morphed_resvg_files_have_exact_end_frames() {
     // In-process, on every tenth file: the library's own measures.
     let files = common::files::svg_files(&common::corpus().join("resvg-tests"));
-    let disc = svgmorph::input::load(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/disc.svg"),
-    )
-    .unwrap();
+    let disc = svgmorph::input::load(&common::data("tests/data/disc.svg")).unwrap();
     let (mut checked, mut bad) = (0, Vec::new());
     for f in files.iter().step_by(10) {
         let Ok(a) = svgmorph::input::load(f) else {

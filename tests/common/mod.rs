@@ -6,9 +6,29 @@ pub mod files;
 use std::path::PathBuf;
 use svgmorph::{input, Morph, Options};
 
-/// The shared corpus, beside the project.
+/// The project's root, found at run time (cargo sets `CARGO_MANIFEST_DIR` for the tests it
+/// runs; a test binary run by hand from the root finds it as the current folder).
+pub fn root() -> PathBuf {
+    std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| std::env::current_dir().expect("a current folder"))
+}
+
+/// A file or folder the tests read, under the project's root; a missing one is named.
+pub fn data(rel: &str) -> PathBuf {
+    let p = root().join(rel);
+    assert!(
+        p.exists(),
+        "test data missing: {} (the tests read it from the repository)",
+        p.display()
+    );
+    p
+}
+
+/// The corpus of shapes the tests morph, `tests/corpus` (copied with its licences; see its
+/// README).
 pub fn corpus() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus")
+    data("tests/corpus")
 }
 
 /// One pair of pairs.json.
