@@ -90,10 +90,11 @@ fn options(points: usize) -> Options {
 fn anim() -> Animation {
     Animation {
         keyframes: 60,
+        placement: svgmorph::output::smil::Placement::Adaptive,
         duration: 2.0,
         repeat: Repeat::Count(1.0),
         easing: Easing::EaseInOut,
-        decimals: 2,
+        decimals: None,
     }
 }
 

@@ -25,10 +25,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t2 = Instant::now();
     let anim = smil::Animation {
         keyframes: 60,
+        placement: smil::Placement::Adaptive,
         duration: 2.0,
         repeat: smil::Repeat::Count(1.0),
         easing: svgmorph::Easing::EaseInOut,
-        decimals: 2,
+        decimals: None,
     };
     let svg = smil::animated_svg(&m, vb, (a.fill, b.fill), &anim);
     let t3 = Instant::now();

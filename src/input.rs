@@ -296,10 +296,46 @@ fn to_bez(path: &usvg::tiny_skia_path::Path, ts: Affine) -> BezPath {
     b
 }
 
-/// Places `b` in `a`'s canvas: same user units, its viewBox centred on `a`'s. Returns the
-/// output viewBox, the union of the two viewBoxes so placed, so that neither shape is cut.
+/// How the destination document is sized against the source's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Scale {
+    /// The destination's viewBox is scaled to the source's height (so icons of one set, drawn
+    /// at one height, keep their relative size, and a 24-unit icon morphs into a 512-unit one
+    /// at the same size on screen).
+    #[default]
+    Fit,
+    /// Both documents keep their own user units: a small viewBox stays small.
+    Keep,
+}
+
+impl std::str::FromStr for Scale {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "fit" => Ok(Scale::Fit),
+            "keep" => Ok(Scale::Keep),
+            _ => Err(format!("unknown scale '{s}' (fit, keep)")),
+        }
+    }
+}
+
+/// Places `b` in `a`'s canvas by the default rule ([`Scale::Fit`]); see [`place_scaled`].
 pub fn place(a: &Document, b: &mut Document) -> Rect {
-    let d = a.view_box.center() - b.view_box.center();
+    place_scaled(a, b, Scale::Fit)
+}
+
+/// Places `b` in `a`'s canvas, in `a`'s user units: with [`Scale::Fit`] `b` is scaled by the
+/// ratio of the viewBoxes' heights, and its viewBox is centred on `a`'s. Returns the output
+/// viewBox, the union of the two viewBoxes so placed, so that neither shape is cut.
+pub fn place_scaled(a: &Document, b: &mut Document, scale: Scale) -> Rect {
+    let k = match scale {
+        Scale::Fit if b.view_box.height() > 0.0 && a.view_box.height() > 0.0 => {
+            a.view_box.height() / b.view_box.height()
+        }
+        _ => 1.0,
+    };
+    let (ca, cb) = (a.view_box.center(), b.view_box.center());
+    let d = ca - cb;
     let shapes = b.shapes.iter_mut().map(|s| &mut s.region);
     for ring in std::iter::once(&mut b.region)
         .chain(shapes)
@@ -307,10 +343,18 @@ pub fn place(a: &Document, b: &mut Document) -> Rect {
         .flatten()
     {
         for p in ring.iter_mut() {
-            *p += d;
+            if k == 1.0 {
+                *p += d;
+            } else {
+                *p = ca + (*p - cb) * k;
+            }
         }
     }
-    b.view_box = b.view_box + d;
+    b.view_box = if k == 1.0 {
+        b.view_box + d
+    } else {
+        Rect::from_center_size(ca, b.view_box.size() * k)
+    };
     a.view_box.union(b.view_box)
 }
 

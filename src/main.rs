@@ -30,9 +30,14 @@ struct Args {
     /// About how many vertices the longer outline gets.
     #[arg(long, value_name = "N", default_value_t = svgmorph::morph::DEFAULT_POINTS)]
     points: usize,
-    /// Keyframes in the animation, and frames written by --frames.
-    #[arg(long, value_name = "N", default_value_t = 30, value_parser = clap::value_parser!(u32).range(2..=10000))]
+    /// The most keyframes in the animation (half of them even, the rest where a player's
+    /// straight lines would stray from the morph), and the frames written by --frames.
+    #[arg(long, value_name = "N", default_value_t = smil::DEFAULT_KEYFRAMES as u32, value_parser = clap::value_parser!(u32).range(2..=10000))]
     keyframes: u32,
+    /// Place every keyframe evenly in time (instead of half of them where the motion needs
+    /// them).
+    #[arg(long)]
+    even_keyframes: bool,
     /// Seconds from source to destination.
     #[arg(long, value_name = "SECONDS", default_value_t = 2.0)]
     duration: f64,
@@ -51,8 +56,8 @@ struct Args {
     /// How Perimeter paths run: boundary (the paper), taut (pulled tight inside the part) or auto.
     #[arg(long, value_name = "SHAPE", default_value = "auto", value_parser = parse_shape)]
     paths: PathShape,
-    /// Decimals of written coordinates (default: every vertex within 0.05 px of its place at the
-    /// written size, one pixel per user unit).
+    /// Decimals of written coordinates (default: every vertex within 1/10,000 of the
+    /// drawing's diagonal of its place: 3 on a 24-unit icon, 1 on a 512-unit one).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
     precision: Option<u8>,
     /// Make shapes whose outlines do not cross an error (one inside the other, or apart),
@@ -78,6 +83,10 @@ struct Args {
     /// i-th) or id (by element id); unmatched shapes grow from or shrink to a point.
     #[arg(long, value_enum, default_value = "union")]
     pair: Pairing,
+    /// How the destination is sized: fit (its viewBox scaled to the source's height) or keep
+    /// (both documents in their own user units).
+    #[arg(long, value_name = "fit|keep", default_value = "fit")]
+    scale: input::Scale,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
@@ -165,7 +174,7 @@ fn run(args: &Args) -> Result<(), Error> {
             }
         }
     }
-    let view_box = input::place(&a, &mut b);
+    let view_box = input::place_scaled(&a, &mut b, args.scale);
     let options = Options {
         density,
         method: args.method,
@@ -185,14 +194,15 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     let layers: Vec<smil::Layer> = morphs.iter().map(|(m, f)| (m, *f)).collect();
-    let decimals = args.precision.map_or_else(
-        // The animation is written at one pixel per user unit (width and height = view box).
-        || output::default_decimals(1.0),
-        usize::from,
-    );
+    let decimals = args.precision.map(usize::from);
     if let Some(out) = &args.output {
         let anim = smil::Animation {
             keyframes: args.keyframes as usize,
+            placement: if args.even_keyframes {
+                smil::Placement::Even
+            } else {
+                smil::Placement::Adaptive
+            },
             duration: args.duration,
             repeat,
             easing: args.easing,

@@ -304,11 +304,28 @@ fn smil_keyframes_share_one_command_structure() {
         Some(values[0]),
         "the static d is the first keyframe"
     );
-    // Bounded precision: no number has more decimals than the default for a 200-unit drawing.
-    for num in numbers(values[5]) {
-        let decimals = num.split_once('.').map_or(0, |(_, f)| f.len());
-        assert!(decimals <= 2, "{num}");
-    }
+    // Bounded precision: no number has more decimals than the default for a 200-unit drawing
+    // (2: within 1/10,000 of the diagonal) and the two that rounding may add to keep
+    // crossings out; and exactly as asked with --precision.
+    let most = |text: &str| {
+        numbers(text)
+            .iter()
+            .map(|n| n.split_once('.').map_or(0, |(_, f)| f.len()))
+            .max()
+            .unwrap()
+    };
+    assert!((2..=4).contains(&most(values[5])), "{}", most(values[5]));
+    let o = succeeds(&[
+        &corpus("synthetic/body.svg"),
+        &corpus("synthetic/tentacles.svg"),
+        "-o",
+        "-",
+        "--precision",
+        "1",
+    ]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    let d = text.split(" d=\"").nth(1).unwrap();
+    assert_eq!(most(&d[..d.find('"').unwrap()]), 1);
 }
 
 #[test]
@@ -496,4 +513,39 @@ fn boundary_fronts_end_exactly_where_levels_round() {
         "--paths",
         "boundary",
     ]);
+}
+
+#[test]
+fn documents_of_different_sizes_are_fitted_by_height_unless_kept() {
+    // A 24-unit Tabler icon into a 512-unit Ionicon.
+    let (from, to) = (
+        corpus("icons/tabler/user.svg"),
+        corpus("icons/ionicons/star.svg"),
+    );
+    let view_box = |extra: &[&str]| {
+        let mut args = vec![from.as_str(), to.as_str(), "-o", "-", "-q"];
+        args.extend_from_slice(extra);
+        let o = succeeds(&args);
+        let svg = String::from_utf8(o.stdout).unwrap();
+        let vb = svg.split("viewBox=\"").nth(1).unwrap();
+        vb[..vb.find('"').unwrap()].to_string()
+    };
+    // Fitted: the destination's 512 × 512 viewBox becomes the source's 24 × 24.
+    assert_eq!(view_box(&[]), "0 0 24 24");
+    assert_eq!(view_box(&["--scale", "fit"]), "0 0 24 24");
+    // Kept: the destination's viewBox is centred on the source's, at its own size (a square
+    // into a disc of a 200-unit viewBox).
+    let kept = succeeds(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "-o",
+        "-",
+        "-q",
+        "--scale",
+        "keep",
+    ]);
+    let svg = String::from_utf8(kept.stdout).unwrap();
+    assert!(svg.contains("viewBox=\"-88 -88 200 200\""), "{}", &svg[..200]);
+    let o = svgmorph(&[&from, &to, "-o", "-", "--scale", "half"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }

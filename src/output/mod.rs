@@ -68,6 +68,28 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
     d
 }
 
+/// The rings as written with `decimals` decimals (every coordinate rounded as
+/// [`path_data`] rounds it).
+pub fn round_rings(rings: &[Ring], decimals: usize) -> Vec<Ring> {
+    let scale = 10f64.powi(decimals.min(MAX_DECIMALS) as i32);
+    let q = |v: f64| {
+        let r = (v * scale).round();
+        if r.is_finite() {
+            r.clamp(-1e15, 1e15) / scale
+        } else {
+            0.0
+        }
+    };
+    rings
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|p| crate::geometry::Point::new(q(p.x), q(p.y)))
+                .collect()
+        })
+        .collect()
+}
+
 /// The most decimals written (coordinates are stored as integers of that many decimals).
 pub const MAX_DECIMALS: usize = 8;
 
@@ -125,6 +147,31 @@ pub fn default_decimals(px_per_unit: f64) -> usize {
         d += 1;
     }
     d
+}
+
+/// How far, as a share of the drawing's diagonal, rounding may move a written vertex.
+pub const PRECISION: f64 = 1e-4;
+
+/// Decimals that keep every written vertex within [`PRECISION`] of the diagonal of `view_box`
+/// from its place (whatever the viewBox's units: 3 decimals on a 24-unit icon, 1 on a
+/// 512-unit one): rounding moves a point by at most √2/2 · 10^−d.
+pub fn decimals_for(view_box: kurbo::Rect) -> usize {
+    let diag = view_box.width().hypot(view_box.height());
+    if !(diag.is_finite() && diag > 0.0) {
+        return default_decimals(1.0);
+    }
+    let mut d = 0;
+    while d < MAX_DECIMALS
+        && std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(d as i32)) > PRECISION * diag
+    {
+        d += 1;
+    }
+    d
+}
+
+/// How far rounding to `decimals` decimals may move a point: √2/2 · 10^−d.
+pub fn rounding_error(decimals: usize) -> f64 {
+    std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(decimals.min(MAX_DECIMALS) as i32))
 }
 
 /// Writes `data` to `path` through a temporary file in the same folder, then renames it, so
@@ -192,6 +239,23 @@ mod tests {
         assert_eq!(number(f64::NAN, 2), "0");
         assert_eq!(number(12.0, 2), "12");
         assert_eq!(number(-1.25, 1), "-1.2");
+    }
+
+    #[test]
+    fn decimals_follow_the_drawing_size() {
+        let square = |s: f64| kurbo::Rect::new(0.0, 0.0, s, s);
+        assert_eq!(decimals_for(square(24.0)), 3);
+        assert_eq!(decimals_for(square(512.0)), 1);
+        assert_eq!(decimals_for(square(1.0)), 4);
+        for s in [0.01, 0.3, 1.0, 7.0, 21.3, 24.0, 448.0, 512.0, 1e4] {
+            let d = decimals_for(square(s));
+            let diag = s * std::f64::consts::SQRT_2;
+            assert!(rounding_error(d) <= PRECISION * diag, "{s}");
+            assert!(
+                d == 0 || rounding_error(d - 1) > PRECISION * diag,
+                "{s}: fewest"
+            );
+        }
     }
 
     #[test]

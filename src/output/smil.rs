@@ -1,6 +1,7 @@
 //! The animated SVG: one `<path>` per output shape with SMIL `<animate>` keyframes.
 
 use super::{number, path_data};
+use crate::geometry::Ring;
 use crate::input::Paint;
 use crate::timeline::{key_times, Easing};
 use crate::Morph;
@@ -21,16 +22,51 @@ pub enum Repeat {
 /// Settings of the written animation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Animation {
-    /// Keyframes, both ends included (≥ 2).
+    /// The most keyframes, both ends included (≥ 2); see [`Placement`].
     pub keyframes: usize,
+    /// Where the keyframes go.
+    pub placement: Placement,
     /// Seconds from source to destination.
     pub duration: f64,
     /// How often it plays.
     pub repeat: Repeat,
     /// Wall time to morph time.
     pub easing: Easing,
-    /// Decimals of written coordinates.
-    pub decimals: usize,
+    /// Decimals of written coordinates; `None`: every vertex within 1/10,000 of the drawing's
+    /// diagonal ([`super::decimals_for`]), and more where rounding to that would make an
+    /// outline cross itself ([`safe_decimals`]).
+    pub decimals: Option<usize>,
+}
+
+/// Where the keyframes of an animation are placed in time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Placement {
+    /// Half of them evenly, the rest one by one where a player's straight line between two
+    /// keyframes strays farthest from the morph (each at the middle of its interval), while it
+    /// strays by more than the precision.
+    #[default]
+    Adaptive,
+    /// All of them evenly in wall-clock time.
+    Even,
+}
+
+/// The most keyframes written by default.
+pub const DEFAULT_KEYFRAMES: usize = 60;
+
+impl Animation {
+    /// What the command line writes by default: at most 60 keyframes placed adaptively over
+    /// 2 seconds, played once, eased in and out, at the automatic precision.
+    pub fn default_for(view_box: Rect) -> Animation {
+        let _ = view_box;
+        Animation {
+            keyframes: DEFAULT_KEYFRAMES,
+            placement: Placement::Adaptive,
+            duration: 2.0,
+            repeat: Repeat::Count(1.0),
+            easing: Easing::EaseInOut,
+            decimals: None,
+        }
+    }
 }
 
 fn colour(p: Paint) -> String {
@@ -88,18 +124,24 @@ pub fn animated_svg(
 
 /// Writes the animated SVG document of several morphs, one `<path>` each, in order.
 pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -> String {
-    let times = key_times(anim.keyframes);
-    let ts: Vec<f64> = times.iter().map(|&x| anim.easing.apply(x)).collect();
-    let key_times = times
+    let morphs: Vec<&Morph> = layers.iter().map(|l| l.0).collect();
+    let keys = keyframes(&morphs, view_box, anim);
+    let decimals = anim
+        .decimals
+        .unwrap_or_else(|| safe_decimals(&keys.frames, super::decimals_for(view_box)));
+    let ts: Vec<f64> = keys.times.iter().map(|&x| anim.easing.apply(x)).collect();
+    let key_times = keys
+        .times
         .iter()
-        .map(|&x| number(x, 4))
+        .map(|&x| number(x, KEY_TIME_DECIMALS))
         .collect::<Vec<_>>()
         .join(";");
     let mut doc = document(view_box);
-    for &(morph, fills) in layers {
-        let ds: Vec<String> = ts
+    for (i, &(_, fills)) in layers.iter().enumerate() {
+        let ds: Vec<String> = keys
+            .frames
             .par_iter()
-            .map(|&t| path_data(&morph.rings_at(t), anim.decimals))
+            .map(|f| path_data(&f[i], decimals))
             .collect();
         let first = ds[0].clone();
         let mut path = Path::new()
@@ -127,6 +169,141 @@ pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -
         doc = doc.add(path);
     }
     doc.to_string()
+}
+
+/// Decimals of written key times: adaptive keyframes halve intervals of the even ones.
+const KEY_TIME_DECIMALS: usize = 6;
+
+/// The keyframes of an animation: wall-clock instants and, at each, the rings of every layer.
+pub struct Keyframes {
+    /// Wall-clock instants from 0 to 1, increasing.
+    pub times: Vec<f64>,
+    /// The rings of every morph at each instant (at morph time `easing(x)`).
+    pub frames: Vec<Vec<Vec<Ring>>>,
+}
+
+/// Places the keyframes of `morphs` as `anim` asks ([`Placement`]).
+///
+/// Adaptive placement starts from ⌈n/2⌉ even keyframes. A player moves every vertex in a
+/// straight line between two keyframes; at a quarter, half and three quarters of each
+/// interval that line is compared with the morph, and the interval that strays farthest (the
+/// largest distance of a vertex from its place) gets a keyframe at its middle, until `n`
+/// keyframes are placed or no interval strays by more than the rounding error of the
+/// precision. Where paths bend (round the core, along a curled part) that is where the
+/// straight lines would cut across the core.
+pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyframes {
+    let n = anim.keyframes.max(2);
+    let at = |x: f64| -> Vec<Vec<Ring>> {
+        let t = anim.easing.apply(x);
+        morphs.iter().map(|m| m.rings_at(t)).collect()
+    };
+    let even = match anim.placement {
+        Placement::Even => n,
+        Placement::Adaptive => n.div_ceil(2).max(2),
+    };
+    let times = key_times(even);
+    let frames: Vec<Vec<Vec<Ring>>> = times.par_iter().map(|&x| at(x)).collect();
+    if even >= n {
+        return Keyframes { times, frames };
+    }
+    let decimals = anim
+        .decimals
+        .unwrap_or_else(|| super::decimals_for(view_box));
+    let tol = super::rounding_error(decimals);
+    // Every interval: its ends (indices into `pts`), the morph at its middle, and how far the
+    // straight line strays from the morph at its quarter, half and three quarters.
+    struct Interval {
+        x0: f64,
+        x1: f64,
+        f0: usize,
+        f1: usize,
+        mid: Vec<Vec<Ring>>,
+        stray: f64,
+    }
+    let mut pts: Vec<(f64, Vec<Vec<Ring>>)> = times.into_iter().zip(frames).collect();
+    let make = |x0: f64, x1: f64, f0: usize, f1: usize, pts: &[(f64, Vec<Vec<Ring>>)]| {
+        let [q0, mid, q1] = [0.25, 0.5, 0.75].map(|s| at(x0 + (x1 - x0) * s));
+        let stray = [(0.25, &q0), (0.5, &mid), (0.75, &q1)]
+            .iter()
+            .map(|&(s, m)| stray(&pts[f0].1, &pts[f1].1, s, m))
+            .fold(0.0, f64::max);
+        Interval {
+            x0,
+            x1,
+            f0,
+            f1,
+            mid,
+            stray,
+        }
+    };
+    let mut intervals: Vec<Interval> = (0..pts.len() - 1)
+        .collect::<Vec<_>>()
+        .par_iter()
+        .map(|&i| make(pts[i].0, pts[i + 1].0, i, i + 1, &pts))
+        .collect();
+    while pts.len() < n {
+        let Some((worst, _)) = intervals
+            .iter()
+            .enumerate()
+            .filter(|(_, iv)| iv.stray > tol && iv.x1 - iv.x0 > 1e-4)
+            .max_by(|a, b| a.1.stray.total_cmp(&b.1.stray))
+        else {
+            break;
+        };
+        let iv = intervals.swap_remove(worst);
+        let xm = 0.5 * (iv.x0 + iv.x1);
+        pts.push((xm, iv.mid));
+        let fm = pts.len() - 1;
+        let (a, b) = rayon::join(
+            || make(iv.x0, xm, iv.f0, fm, &pts),
+            || make(xm, iv.x1, fm, iv.f1, &pts),
+        );
+        intervals.push(a);
+        intervals.push(b);
+    }
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (times, frames) = pts.into_iter().unzip();
+    Keyframes { times, frames }
+}
+
+/// How far the straight line from keyframe `a` to keyframe `b`, a share `s` of the way,
+/// lies from the morph `m` there: the largest distance of a vertex from its place.
+fn stray(a: &[Vec<Ring>], b: &[Vec<Ring>], s: f64, m: &[Vec<Ring>]) -> f64 {
+    let mut worst: f64 = 0.0;
+    for ((la, lb), lm) in a.iter().zip(b).zip(m) {
+        for ((ra, rb), rm) in la.iter().zip(lb).zip(lm) {
+            for ((&p, &q), &r) in ra.iter().zip(rb).zip(rm) {
+                worst = worst.max(p.lerp(q, s).distance(r));
+            }
+        }
+    }
+    worst
+}
+
+/// The most decimals [`safe_decimals`] adds.
+const MAX_EXTRA_DECIMALS: usize = 2;
+
+/// `decimals`, or more where rounding to it makes an outline of a keyframe cross itself more
+/// often than the morph's does (nearly touching fronts, slits), up to two more.
+pub fn safe_decimals(frames: &[Vec<Vec<Ring>>], decimals: usize) -> usize {
+    use crate::geometry::polygon::crossings;
+    let base: Vec<Vec<usize>> = frames
+        .par_iter()
+        .map(|f| f.iter().map(|rings| crossings(rings)).collect())
+        .collect();
+    let mut d = decimals;
+    while d < (decimals + MAX_EXTRA_DECIMALS).min(super::MAX_DECIMALS) {
+        let worse = frames.par_iter().zip(&base).any(|(f, counts)| {
+            f.iter()
+                .zip(counts)
+                .any(|(rings, &c)| crossings(&super::round_rings(rings, d)) > c)
+        });
+        if !worse {
+            break;
+        }
+        d += 1;
+    }
+    d
 }
 
 /// A static SVG of the morph at morph time `t` (what a frame shows).

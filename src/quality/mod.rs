@@ -1,11 +1,16 @@
-//! The quality measures of a morph (design notes, "Quality measures"), over keyframes.
+//! The quality measures of a morph (design notes, "Quality measures"), over keyframes of the
+//! model, or over what a player plays of the written animation ([`played`]).
 //!
 //! Shapes moved to overlap (see [`crate::Options::offset`]) are measured where the morph
 //! happens: core, parts and A ∪ B with the destination moved, each frame with its share of the
 //! move undone; the end frames are compared with A and B where they are drawn.
 
-use crate::geometry::polygon::{crossings, region_area};
-use crate::geometry::{Region, Ring};
+pub mod played;
+
+use crate::geometry::polygon::{
+    bbox, cross, crossing_pairs, region_area, ring_length, signed_area, EdgeRef,
+};
+use crate::geometry::{Point, Region, Ring};
 use crate::overlap::{boolean, boolean_area};
 use crate::Morph;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -25,6 +30,14 @@ pub struct Measures {
     pub end_error: f64,
     /// Keyframes whose outline crosses itself.
     pub self_intersecting: usize,
+    /// Keyframes with a proper crossing (an X deeper than [`PROPER_DEPTH`] of the diagonal).
+    pub proper_crossing_frames: usize,
+    /// The deepest crossing of any frame, as a share of the diagonal.
+    pub deepest_crossing: f64,
+    /// Largest fold area / area(A ∪ B).
+    pub max_fold: f64,
+    /// Largest perimeter excess (see [`Frame::perimeter_excess`]).
+    pub max_perimeter_excess: f64,
     /// Smallest area(M(t) ∩ C) / area(C).
     pub min_core_coverage: f64,
     /// Largest area(M(t) − (A ∪ B)) / area(A ∪ B).
@@ -55,6 +68,14 @@ pub struct Frame {
     pub ring_lengths: Vec<usize>,
     /// Pairs of edges that cross.
     pub crossings: usize,
+    /// Pairs of edges that cross deeper than [`PROPER_DEPTH`] of the drawing's diagonal.
+    pub proper_crossings: usize,
+    /// How deep the deepest crossing cuts ([`crossing_depth`]), as a share of the diagonal.
+    pub deepest_crossing: f64,
+    /// Area folded over (winding number neither 0 nor the fill's sign) / area(A ∪ B).
+    pub fold: f64,
+    /// perimeter(M) / ((1 − t) perimeter(A) + t perimeter(B)).
+    pub perimeter_excess: f64,
     /// area(M ∩ C) / area(C) (1 without a core).
     pub core_coverage: f64,
     /// area(M − (A ∪ B)) / area(A ∪ B).
@@ -79,59 +100,209 @@ pub fn frames(morph: &Morph, frames: usize) -> Vec<Frame> {
 /// Measures the morph at the given instants of morph time (the first is compared with A when
 /// it is 0, the last with B when it is 1).
 pub fn frames_at(morph: &Morph, ts: &[f64]) -> Vec<Frame> {
-    let c = &morph.overlap.core;
-    let (p, q) = (&morph.overlap.absorbed, &morph.overlap.grown);
-    // A morph of shapes moved to overlap happens where they were put (the destination moved
-    // by the offset), and the move is undone over time: core, parts and A ∪ B are measured
-    // there, against the frame with its share of the move taken back out.
-    let placed = crate::morph::translated(&morph.b, morph.offset);
-    let union = boolean(&morph.a, &placed, OverlayRule::Union);
-    let (ac, ap, aq, au) = (
-        region_area(c),
-        region_area(p),
-        region_area(q),
-        region_area(&union),
-    );
+    let reference = Reference::new(morph);
     ts.iter()
-        .map(|&t| {
-            let rings = morph.rings_at(t);
-            let mr = as_region(&rings);
-            let here = if morph.offset == kurbo::Vec2::ZERO {
-                mr.clone()
+        .map(|&t| reference.frame(t, &morph.rings_at(t), End::at(t)))
+        .collect()
+}
+
+/// Which input a measured frame is compared with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    /// The source (the frame is the first).
+    Source,
+    /// The destination (the frame is the last).
+    Destination,
+    /// Neither: an in-between.
+    Between,
+}
+
+impl End {
+    /// The end that morph time `t` is, if it is 0 or 1.
+    pub fn at(t: f64) -> End {
+        if t == 0.0 {
+            End::Source
+        } else if t == 1.0 {
+            End::Destination
+        } else {
+            End::Between
+        }
+    }
+}
+
+/// What frames of one morph are measured against: core, parts and A ∪ B where the morph
+/// happens, with their areas.
+pub struct Reference<'a> {
+    morph: &'a Morph,
+    union: Region,
+    areas: [f64; 4],
+    /// Perimeters of A and B (for the perimeter excess).
+    perimeters: (f64, f64),
+    /// How deep an X must be to count as a proper crossing: [`PROPER_DEPTH`] of the diagonal
+    /// of A ∪ B.
+    depth: f64,
+    diag: f64,
+}
+
+/// How deep, as a share of the drawing's diagonal, two edges must cross to count as a proper
+/// crossing (an X beyond rounding).
+pub const PROPER_DEPTH: f64 = 2e-4;
+
+impl<'a> Reference<'a> {
+    /// The reference of `morph`.
+    pub fn new(morph: &'a Morph) -> Reference<'a> {
+        let c = &morph.overlap.core;
+        let (p, q) = (&morph.overlap.absorbed, &morph.overlap.grown);
+        // A morph of shapes moved to overlap happens where they were put (the destination
+        // moved by the offset), and the move is undone over time: core, parts and A ∪ B are
+        // measured there, against the frame with its share of the move taken back out.
+        let placed = crate::morph::translated(&morph.b, morph.offset);
+        let union = boolean(&morph.a, &placed, OverlayRule::Union);
+        let areas = [
+            region_area(c),
+            region_area(p),
+            region_area(q),
+            region_area(&union),
+        ];
+        let perimeter = |r: &Region| r.iter().flatten().map(|ring| ring_length(ring)).sum();
+        let diag =
+            bbox(union.iter().flatten().flatten()).map_or(0.0, |b| b.width().hypot(b.height()));
+        Reference {
+            morph,
+            union,
+            areas,
+            perimeters: (perimeter(&morph.a), perimeter(&morph.b)),
+            depth: PROPER_DEPTH * diag,
+            diag: if diag > 0.0 { diag } else { 1.0 },
+        }
+    }
+
+    /// The measures of the frame `rings` shown at morph time `t`.
+    pub fn frame(&self, t: f64, rings: &[Ring], end: End) -> Frame {
+        let morph = self.morph;
+        let [ac, ap, aq, au] = self.areas;
+        let mr = as_region(rings);
+        let here = if morph.offset == kurbo::Vec2::ZERO {
+            mr.clone()
+        } else {
+            crate::morph::translated(&mr, morph.offset * t)
+        };
+        let end_error = match end {
+            End::Source => area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a),
+            End::Destination => area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b),
+            End::Between => 0.0,
+        };
+        let pairs = crossing_pairs(rings);
+        let depths: Vec<f64> = pairs
+            .iter()
+            .map(|(e, f)| crossing_depth(rings, e, f))
+            .collect();
+        let proper = depths.iter().filter(|&&d| d > self.depth).count();
+        let blend = (1.0 - t) * self.perimeters.0 + t * self.perimeters.1;
+        let perimeter: f64 = rings.iter().map(|r| ring_length(r)).sum();
+        Frame {
+            t,
+            ring_lengths: rings.iter().map(|r| r.len()).collect(),
+            crossings: pairs.len(),
+            proper_crossings: proper,
+            deepest_crossing: depths.iter().fold(0.0, |a: f64, &d| a.max(d)) / self.diag,
+            fold: if au > 0.0 { fold_area(rings) / au } else { 0.0 },
+            perimeter_excess: if blend > 0.0 { perimeter / blend } else { 1.0 },
+            core_coverage: if ac > 0.0 {
+                area_with(&here, &morph.overlap.core, OverlayRule::Intersect) / ac
             } else {
-                crate::morph::translated(&mr, morph.offset * t)
-            };
-            let end_error = if t == 0.0 {
-                area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a)
-            } else if t == 1.0 {
-                area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b)
+                1.0
+            },
+            outside: area_with(&here, &self.union, OverlayRule::Difference) / au,
+            absorbed_left: if ap > 0.0 {
+                area_with(&here, &morph.overlap.absorbed, OverlayRule::Intersect) / ap
             } else {
                 0.0
-            };
-            Frame {
-                t,
-                ring_lengths: rings.iter().map(|r| r.len()).collect(),
-                crossings: crossings(&rings),
-                core_coverage: if ac > 0.0 {
-                    area_with(&here, c, OverlayRule::Intersect) / ac
-                } else {
-                    1.0
-                },
-                outside: area_with(&here, &union, OverlayRule::Difference) / au,
-                absorbed_left: if ap > 0.0 {
-                    area_with(&here, p, OverlayRule::Intersect) / ap
-                } else {
-                    0.0
-                },
-                grown_so_far: if aq > 0.0 {
-                    area_with(&here, q, OverlayRule::Intersect) / aq
-                } else {
-                    0.0
-                },
-                end_error: end_error.max(0.0),
+            },
+            grown_so_far: if aq > 0.0 {
+                area_with(&here, &morph.overlap.grown, OverlayRule::Intersect) / aq
+            } else {
+                0.0
+            },
+            end_error: end_error.max(0.0),
+        }
+    }
+}
+
+/// How deep two crossing edges of `rings` cut into each other: of each edge, the distance of its nearer
+/// end to the other edge's line, and the smaller of the two. Edges that cross near an end
+/// (rounding, a touch) are shallow; an X is as deep as its shorter arm.
+pub fn crossing_depth(rings: &[Ring], e: &EdgeRef, f: &EdgeRef) -> f64 {
+    let (p1, p2) = (rings[e.ring][e.from], rings[e.ring][e.to]);
+    let (q1, q2) = (rings[f.ring][f.from], rings[f.ring][f.to]);
+    let to_line = |p: Point, a: Point, b: Point| {
+        let l = a.distance(b);
+        if l > 0.0 {
+            cross(a, b, p).abs() / l
+        } else {
+            p.distance(a)
+        }
+    };
+    let dp = to_line(p1, q1, q2).min(to_line(p2, q1, q2));
+    let dq = to_line(q1, p1, p2).min(to_line(q2, p1, p2));
+    dp.min(dq)
+}
+
+/// Rows the fold area is measured on.
+const FOLD_ROWS: usize = 1024;
+
+/// Area where the rings' winding number is neither 0 nor the sign of their total area (folds:
+/// a region covered twice, or covered the wrong way round), measured along [`FOLD_ROWS`]
+/// horizontal lines across their box.
+pub fn fold_area(rings: &[Ring]) -> f64 {
+    let total: f64 = rings.iter().map(|r| signed_area(r)).sum();
+    let sign = if total >= 0.0 { 1 } else { -1 };
+    let Some(bb) = bbox(rings.iter().flatten()) else {
+        return 0.0;
+    };
+    let h = bb.height() / FOLD_ROWS as f64;
+    if h.is_nan() || h <= 0.0 {
+        return 0.0;
+    }
+    // Every edge's crossings with the rows, filed by row: (x, winding step).
+    let mut rows: Vec<Vec<(f64, i32)>> = vec![Vec::new(); FOLD_ROWS];
+    for ring in rings {
+        let n = ring.len();
+        for i in 0..n {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            if a.y == b.y {
+                continue;
             }
-        })
-        .collect()
+            // Seen from the left, an edge going down raises the winding of a ring with positive area.
+            let (lo, hi, step) = if a.y < b.y { (a, b, -1) } else { (b, a, 1) };
+            // Rows whose centre y is in [lo.y, hi.y).
+            let first = ((lo.y - bb.y0) / h - 0.5).ceil().max(0.0) as usize;
+            let mut j = first;
+            while j < FOLD_ROWS {
+                let y = bb.y0 + (j as f64 + 0.5) * h;
+                if y >= hi.y {
+                    break;
+                }
+                let x = lo.x + (hi.x - lo.x) * (y - lo.y) / (hi.y - lo.y);
+                rows[j].push((x, step));
+                j += 1;
+            }
+        }
+    }
+    let mut area = 0.0;
+    for row in rows.iter_mut() {
+        row.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let mut w = 0;
+        for k in 0..row.len() {
+            w += row[k].1;
+            if w != 0 && w != sign {
+                if let Some(next) = row.get(k + 1) {
+                    area += (next.0 - row[k].0) * h;
+                }
+            }
+        }
+    }
+    area
 }
 
 /// Measures a morph at `frames` evenly spaced instants of morph time.
@@ -149,6 +320,10 @@ pub fn summarize(morph: &Morph, fs: &[Frame]) -> Measures {
         start_error: fs[0].end_error,
         end_error: fs[last].end_error,
         self_intersecting: fs.iter().filter(|f| f.crossings > 0).count(),
+        proper_crossing_frames: fs.iter().filter(|f| f.proper_crossings > 0).count(),
+        deepest_crossing: fs.iter().map(|f| f.deepest_crossing).fold(0.0, f64::max),
+        max_fold: fs.iter().map(|f| f.fold).fold(0.0, f64::max),
+        max_perimeter_excess: fs.iter().map(|f| f.perimeter_excess).fold(0.0, f64::max),
         min_core_coverage: fs.iter().map(|f| f.core_coverage).fold(1.0, f64::min),
         max_outside: fs.iter().map(|f| f.outside).fold(0.0, f64::max),
         max_regression: fs
@@ -157,5 +332,66 @@ pub fn summarize(morph: &Morph, fs: &[Frame]) -> Measures {
                 (w[1].absorbed_left - w[0].absorbed_left).max(w[0].grown_so_far - w[1].grown_so_far)
             })
             .fold(0.0, f64::max),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, y: f64, s: f64) -> Ring {
+        vec![
+            Point::new(x, y),
+            Point::new(x + s, y),
+            Point::new(x + s, y + s),
+            Point::new(x, y + s),
+        ]
+    }
+
+    #[test]
+    fn fold_area_is_where_rings_cover_twice_or_backwards() {
+        // Apart: no fold. Overlapping the same way round: the overlap is covered twice.
+        assert_eq!(
+            fold_area(&[square(0.0, 0.0, 2.0), square(3.0, 0.0, 2.0)]),
+            0.0
+        );
+        let twice = fold_area(&[square(0.0, 0.0, 2.0), square(1.0, 0.0, 2.0)]);
+        assert!((twice - 2.0).abs() < 0.01, "{twice}");
+        // A hole (the other way round) inside is no fold; sticking out of its outline it is.
+        let mut hole = square(0.5, 0.5, 1.0);
+        hole.reverse();
+        assert_eq!(fold_area(&[square(0.0, 0.0, 2.0), hole.clone()]), 0.0);
+        let mut out = square(1.5, 0.5, 1.0);
+        out.reverse();
+        let wrong = fold_area(&[square(0.0, 0.0, 2.0), out]);
+        assert!((wrong - 0.5).abs() < 0.01, "{wrong}");
+        // A bow tie: one loop each way round; the smaller-signed one is the fold.
+        let bow = vec![
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 2.0),
+            Point::new(2.0, 0.0),
+            Point::new(0.0, 2.0),
+        ];
+        assert!(fold_area(&[bow]) > 0.9);
+    }
+
+    #[test]
+    fn crossings_near_an_end_are_shallow() {
+        let ring = |tip: f64| {
+            vec![vec![
+                Point::new(0.0, 0.0),
+                Point::new(10.0, 0.0),
+                Point::new(10.0, 10.0),
+                Point::new(5.0, -tip),
+                Point::new(0.0, 10.0),
+            ]]
+        };
+        for (tip, depth) in [(0.001, 0.001), (2.0, 2.0)] {
+            let rings = ring(tip);
+            let pairs = crossing_pairs(&rings);
+            assert_eq!(pairs.len(), 2, "{tip}");
+            let d = crossing_depth(&rings, &pairs[0].0, &pairs[0].1);
+            assert!((d - depth).abs() < 1e-9, "{tip}: {d}");
+        }
     }
 }
