@@ -545,7 +545,11 @@ fn documents_of_different_sizes_are_fitted_by_height_unless_kept() {
         "keep",
     ]);
     let svg = String::from_utf8(kept.stdout).unwrap();
-    assert!(svg.contains("viewBox=\"-88 -88 200 200\""), "{}", &svg[..200]);
+    assert!(
+        svg.contains("viewBox=\"-88 -88 200 200\""),
+        "{}",
+        &svg[..200]
+    );
     let o = svgmorph(&[&from, &to, "-o", "-", "--scale", "half"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }

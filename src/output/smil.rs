@@ -42,8 +42,9 @@ pub struct Animation {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Placement {
     /// Half of them evenly, the rest one by one where a player's straight line between two
-    /// keyframes strays farthest from the morph (each at the middle of its interval), while it
-    /// strays by more than the precision.
+    /// keyframes strays farthest from the morph (each at the middle of its interval; first
+    /// where the line would cross an outline), while it strays by more than the precision;
+    /// where the morph jumps, two keyframes at one instant.
     #[default]
     Adaptive,
     /// All of them evenly in wall-clock time.
@@ -219,14 +220,19 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         f1: usize,
         mid: Vec<Vec<Ring>>,
         stray: f64,
+        crosses: bool,
     }
     let mut pts: Vec<(f64, Vec<Vec<Ring>>)> = times.into_iter().zip(frames).collect();
     let make = |x0: f64, x1: f64, f0: usize, f1: usize, pts: &[(f64, Vec<Vec<Ring>>)]| {
         let [q0, mid, q1] = [0.25, 0.5, 0.75].map(|s| at(x0 + (x1 - x0) * s));
+        let (a, b) = (&pts[f0].1, &pts[f1].1);
         let stray = [(0.25, &q0), (0.5, &mid), (0.75, &q1)]
             .iter()
-            .map(|&(s, m)| stray(&pts[f0].1, &pts[f1].1, s, m))
+            .map(|&(s, m)| stray(a, b, s, m))
             .fold(0.0, f64::max);
+        // A straight line that crosses an outline where the morph does not (a front sliding
+        // along a bent neighbour cuts its corners) comes first, however little it strays.
+        let crosses = stray > tol && played_crosses(a, b, &mid);
         Interval {
             x0,
             x1,
@@ -234,6 +240,7 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
             f1,
             mid,
             stray,
+            crosses,
         }
     };
     let mut intervals: Vec<Interval> = (0..pts.len() - 1)
@@ -245,8 +252,8 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         let Some((worst, _)) = intervals
             .iter()
             .enumerate()
-            .filter(|(_, iv)| iv.stray > tol && iv.x1 - iv.x0 > 1e-4)
-            .max_by(|a, b| a.1.stray.total_cmp(&b.1.stray))
+            .filter(|(_, iv)| iv.stray > tol && iv.x1 - iv.x0 > MIN_INTERVAL)
+            .max_by(|a, b| (a.1.crosses.cmp(&b.1.crosses)).then(a.1.stray.total_cmp(&b.1.stray)))
         else {
             break;
         };
@@ -258,12 +265,87 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
             || make(iv.x0, xm, iv.f0, fm, &pts),
             || make(xm, iv.x1, fm, iv.f1, &pts),
         );
-        intervals.push(a);
-        intervals.push(b);
+        // A smooth motion strays a quarter as far over half the time; one that strays as far
+        // over either half as over the whole may jump (a vertex that leaps, where the morph
+        // mends a fold): a jump gets two keyframes at one instant, so that no straight line
+        // is drawn across it.
+        let halves = [a, b];
+        let mut kept = Vec::with_capacity(3);
+        for h in halves {
+            if h.stray > JUMP_SHARE * iv.stray && pts.len() + 2 <= n {
+                if let Some((xj, before, after)) = find_jump(&at, h.x0, h.x1, tol) {
+                    pts.push((xj, before));
+                    pts.push((xj, after));
+                    let (fb, fa) = (pts.len() - 2, pts.len() - 1);
+                    let (l, r) = rayon::join(
+                        || make(h.x0, xj, h.f0, fb, &pts),
+                        || make(xj, h.x1, fa, h.f1, &pts),
+                    );
+                    kept.push(l);
+                    kept.push(r);
+                    continue;
+                }
+            }
+            kept.push(h);
+        }
+        intervals.extend(kept);
     }
+    // Stable: of two keyframes at one instant (a jump), the one before the jump stays first.
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (times, frames) = pts.into_iter().unzip();
     Keyframes { times, frames }
+}
+
+/// Whether the straight line half way from keyframe `a` to keyframe `b` crosses itself more
+/// often than the morph `m` there.
+fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>]) -> bool {
+    use crate::geometry::polygon::crossings;
+    a.iter().zip(b).zip(m).any(|((la, lb), lm)| {
+        let line: Vec<Ring> = la
+            .iter()
+            .zip(lb)
+            .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.midpoint(q)).collect())
+            .collect();
+        crossings(&line) > crossings(lm)
+    })
+}
+
+/// The shortest keyframe interval adaptive placement halves (key times are written with six
+/// decimals).
+const MIN_INTERVAL: f64 = 1e-5;
+
+/// The rings of every layer at one instant.
+type Frame = Vec<Vec<Ring>>;
+
+/// A half interval that strays more than this share of its whole is searched for a jump.
+const JUMP_SHARE: f64 = 0.45;
+
+/// Bisection steps of a jump search: the instant is found to 2^−40 of the interval.
+const JUMP_STEPS: usize = 40;
+
+/// Where the morph `at` jumps inside [x0, x1]: the instant, and the frames just before and
+/// just after it. The interval is halved towards the half whose ends lie farther apart
+/// (the largest distance a vertex moves between them) until it is 2^−40 as wide; if the
+/// frames on either side still lie more than `tol` apart, that is a jump.
+fn find_jump(
+    at: &(impl Fn(f64) -> Vec<Vec<Ring>> + Sync),
+    x0: f64,
+    x1: f64,
+    tol: f64,
+) -> Option<(f64, Frame, Frame)> {
+    let apart = |a: &[Vec<Ring>], b: &[Vec<Ring>]| stray(a, a, 0.0, b);
+    let (mut lo, mut hi) = (x0, x1);
+    let (mut flo, mut fhi) = (at(lo), at(hi));
+    for _ in 0..JUMP_STEPS {
+        let mid = 0.5 * (lo + hi);
+        let fm = at(mid);
+        if apart(&flo, &fm) >= apart(&fm, &fhi) {
+            (hi, fhi) = (mid, fm);
+        } else {
+            (lo, flo) = (mid, fm);
+        }
+    }
+    (apart(&flo, &fhi) > tol).then_some((0.5 * (lo + hi), flo, fhi))
 }
 
 /// How far the straight line from keyframe `a` to keyframe `b`, a share `s` of the way,

@@ -1,0 +1,111 @@
+//! A committed sample of the random-pair sweep (`tests/sweep-sample.txt`: 100 pairs of the
+//! icons in `tests/corpus/icons`, drawn by `cargo run --release --example sweep -- --pairs 100
+//! --seed 7 --write-sample tests/sweep-sample.txt FOLDERS…`), morphed with the command line's
+//! defaults and measured as a player plays the written animation.
+//!
+//! The limits are of two kinds: targets the morph meets (end error, outside A ∪ B, fold area,
+//! every pair that overlaps morphs or fails with a message), and guards at today's level with a
+//! small margin for those it does not meet yet (proper crossings, core coverage, growth
+//! steps back, perimeter excess), so that a change that makes what is played worse fails.
+
+mod common;
+
+use rayon::prelude::*;
+
+#[path = "common/sweep.rs"]
+mod sweep;
+
+fn sample() -> Vec<sweep::Outcome> {
+    let list = common::data("tests/sweep-sample.txt");
+    let text = std::fs::read_to_string(&list).expect("the sweep sample");
+    let pairs: Vec<(std::path::PathBuf, std::path::PathBuf)> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let (a, b) = l.split_once(' ').expect("two paths a line");
+            (common::data(a), common::data(b))
+        })
+        .collect();
+    assert_eq!(pairs.len(), 100, "{}", list.display());
+    pairs
+        .par_iter()
+        .with_max_len(1)
+        .map(|(a, b)| sweep::run(a, b))
+        .collect()
+}
+
+#[test]
+fn what_is_played_of_random_icon_pairs_stays_clean() {
+    let outcomes = sample();
+    let mut failures = Vec::new();
+    let morphed: Vec<&svgmorph::quality::Measures> = outcomes
+        .iter()
+        .filter_map(|o| o.played.as_ref().ok())
+        .collect();
+    for o in &outcomes {
+        if let Err(e) = &o.played {
+            // A refusal is one clear message from the end-frame guard, never anything else.
+            if !e.contains("would be off by") {
+                failures.push(format!("{} -> {}: {e}", o.a.display(), o.b.display()));
+            }
+        }
+    }
+    let count =
+        |f: &dyn Fn(&svgmorph::quality::Measures) -> bool| morphed.iter().filter(|m| f(m)).count();
+    let share = |k: usize| k as f64 / morphed.len() as f64;
+    let mut check = |ok: bool, what: String| {
+        if !ok {
+            failures.push(what);
+        }
+    };
+    // Targets met.
+    check(
+        morphed.len() >= 97,
+        format!("{} of 100 morph", morphed.len()),
+    );
+    let worst_end = morphed
+        .iter()
+        .map(|m| m.start_error.max(m.end_error))
+        .fold(0.0, f64::max);
+    check(worst_end <= 0.01, format!("end error {worst_end}"));
+    let worst_outside = morphed.iter().map(|m| m.max_outside).fold(0.0, f64::max);
+    check(worst_outside <= 0.01, format!("outside {worst_outside}"));
+    let folded = count(&|m| m.max_fold > 0.001);
+    check(
+        folded <= 2,
+        format!("{folded} pairs with fold area over 0.1 %"),
+    );
+    // Guards at today's level.
+    let crossing = count(&|m| m.proper_crossing_frames > 0);
+    check(
+        share(crossing) <= 0.40,
+        format!("{crossing} pairs with a proper crossing"),
+    );
+    let bare = count(&|m| m.min_core_coverage < 0.99);
+    check(
+        share(bare) <= 0.28,
+        format!("{bare} pairs with core coverage under 0.99"),
+    );
+    let worst_core = morphed
+        .iter()
+        .map(|m| m.min_core_coverage)
+        .fold(1.0, f64::min);
+    check(worst_core >= 0.65, format!("core coverage {worst_core}"));
+    let back = count(&|m| m.max_regression > 0.001);
+    check(
+        share(back) <= 0.15,
+        format!("{back} pairs with a growth step back over 0.1 %"),
+    );
+    let mut excess: Vec<f64> = morphed.iter().map(|m| m.max_perimeter_excess).collect();
+    excess.sort_by(f64::total_cmp);
+    let p90 = excess[(excess.len() - 1) * 9 / 10];
+    check(
+        p90 <= 1.80,
+        format!("perimeter excess, 90th percentile {p90}"),
+    );
+    check(
+        excess[excess.len() - 1] <= 2.3,
+        format!("perimeter excess, worst {}", excess[excess.len() - 1]),
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
