@@ -9,8 +9,9 @@ use crate::geometry::resample::{
     crowded_vertices, resample_chain_pinned as resample_chain,
     resample_chain_to_pinned as resample_chain_to, Pins,
 };
+use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
-use crate::geometry::{Region, Ring};
+use crate::geometry::{translated, Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap_with_core, CoreChoice, Overlap};
 use crate::paths::island::IslandPaths;
@@ -21,10 +22,6 @@ use rayon::prelude::*;
 /// The largest share of a shape's area by which an end frame may differ from it (resampling
 /// error on small details); a morph beyond it is refused.
 pub const END_TOLERANCE: f64 = 0.01;
-
-/// How far, in spacings, a vertex of an in-between frame may lie from a neighbouring front's
-/// edge for [`merge::untangle`] to put it back on that edge (or its corner).
-pub const UNTANGLE_REACH: f64 = 0.5;
 
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
@@ -92,8 +89,10 @@ pub struct Morph {
     tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
     pub offset: Vec2,
-    /// How near an edge [`merge::untangle`] takes a vertex of an in-between frame to be.
+    /// How near an edge [`untangle`] takes a vertex of an in-between frame to be.
     reach: f64,
+    /// Which vertices of each ring never move (what [`untangle`] leaves alone).
+    fixed: Vec<Vec<bool>>,
 }
 
 impl Morph {
@@ -178,6 +177,10 @@ impl Morph {
             .map(|i| IslandPaths::new(&i.ring, i.present_at_start))
             .collect();
         let tracks = merge::merge(&layout, &parts, &islands);
+        let fixed = tracks
+            .iter()
+            .map(|ring| ring.iter().map(|t| matches!(t, Track::Fixed(_))).collect())
+            .collect();
         let morph = Morph {
             a: a.clone(),
             b: b.clone(),
@@ -189,6 +192,7 @@ impl Morph {
             tracks,
             offset,
             reach: UNTANGLE_REACH * spacing,
+            fixed,
         };
         morph.check_ends()?;
         Ok(morph)
@@ -229,7 +233,7 @@ impl Morph {
         let t = t.clamp(0.0, 1.0);
         let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, t);
         if t > 0.0 && t < 1.0 {
-            merge::untangle(&mut rings, &self.tracks, self.reach);
+            untangle(&mut rings, &self.fixed, self.reach);
         }
         if self.offset != Vec2::ZERO {
             let back = -self.offset * t;
@@ -244,17 +248,6 @@ impl Morph {
     pub fn vertex_count(&self) -> usize {
         self.tracks.iter().map(Vec::len).sum()
     }
-}
-
-/// `r` moved by `d`.
-pub(crate) fn translated(r: &Region, d: Vec2) -> Region {
-    r.iter()
-        .map(|s| {
-            s.iter()
-                .map(|ring| ring.iter().map(|&p| p + d).collect())
-                .collect()
-        })
-        .collect()
 }
 
 /// How deep, as a share of the deepest, a point of a region may be and still count as a pole.

@@ -1,4 +1,5 @@
-//! Geometry helpers: flattening, resampling and polygon measures.
+//! Geometry helpers: flattening, resampling, polygon measures, triangulated shortest paths
+//! and frame repair.
 //!
 //! Everything here works on plain polylines of [`kurbo::Point`]. A *ring* is a closed polyline
 //! whose last point is *not* a repeat of the first; a *chain* is an open polyline whose two end
@@ -8,6 +9,7 @@ pub mod flatten;
 pub mod geodesic;
 pub mod polygon;
 pub mod resample;
+pub mod untangle;
 
 pub use kurbo::Point;
 
@@ -31,6 +33,17 @@ pub fn rectangle(x0: f64, y0: f64, x1: f64, y1: f64) -> Region {
         Point::new(x1, y1),
         Point::new(x0, y1),
     ]]]
+}
+
+/// `r` moved by `d`.
+pub fn translated(r: &Region, d: kurbo::Vec2) -> Region {
+    r.iter()
+        .map(|s| {
+            s.iter()
+                .map(|ring| ring.iter().map(|&p| p + d).collect())
+                .collect()
+        })
+        .collect()
 }
 
 /// Converts a point into the array form that i_overlay takes.

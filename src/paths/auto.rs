@@ -13,8 +13,8 @@ use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used}
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
 use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
+use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
-use crate::merge::{untangle, Track};
 use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
 
@@ -202,7 +202,7 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         .collect();
     // The spacing the part was resampled at, about.
     let spacing = chain_length(&part.c_out) / (part.c_out.len().max(2) - 1) as f64;
-    let reach = crate::morph::UNTANGLE_REACH * spacing;
+    let reach = UNTANGLE_REACH * spacing;
     let mut cross = 0usize;
     let (mut worst_out, mut worst_back) = (0.0f64, 0.0f64);
     let mut last: Option<f64> = None;
@@ -214,20 +214,14 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         let mut ring = paths.section_at(t);
         let moving = ring.len();
         ring.extend(&back);
-        // As the morph draws it: hairline crossings untangled (see `merge::untangle`), the
-        // moving stretch's vertices free to move, v_I0, v_I1 and C_in fixed.
-        let tracks: Vec<Track> = (0..ring.len())
-            .map(|index| {
-                if index > 0 && index + 1 < moving {
-                    Track::Moving { part: 0, index }
-                } else {
-                    Track::Fixed(ring[index])
-                }
-            })
+        // As the morph draws it: hairline crossings untangled (see `untangle`), the moving
+        // stretch's vertices free to move, v_I0, v_I1 and C_in fixed.
+        let fixed: Vec<bool> = (0..ring.len())
+            .map(|index| !(index > 0 && index + 1 < moving))
             .collect();
         untangle(
             std::slice::from_mut(&mut ring),
-            std::slice::from_ref(&tracks),
+            std::slice::from_ref(&fixed),
             reach,
         );
         // Crossings of the moving stretch itself, the part of the outline that is drawn. A

@@ -168,18 +168,15 @@ impl Matching {
     }
 }
 
-/// Perimeter paths for one resampled part. `PathShape::Auto` scores both shapes and keeps the
-/// better (see [`super::auto`]).
+/// Perimeter paths for one resampled part: along the boundary, or taut (along the boundary
+/// where taut paths are over their budget). Choosing between the two by their scores
+/// (`PathShape::Auto`) is [`super::build`]'s; here `Auto` is taken as `Taut`.
 pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
+    let mm = Matching::new(part, split);
     match shape {
-        PathShape::Boundary => boundary_paths(part, &Matching::new(part, split)),
-        PathShape::Taut => {
-            let mm = Matching::new(part, split);
+        PathShape::Boundary => boundary_paths(part, &mm),
+        PathShape::Taut | PathShape::Auto => {
             taut_paths(part, &mm).unwrap_or_else(|| boundary_paths(part, &mm))
-        }
-        // (`auto` scores both on one matching.)
-        PathShape::Auto => {
-            super::auto::build(part, split, super::Method::Perimeter, PathShape::Auto).0
         }
     }
 }

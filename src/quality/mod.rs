@@ -156,7 +156,7 @@ impl<'a> Reference<'a> {
         // A morph of shapes moved to overlap happens where they were put (the destination
         // moved by the offset), and the move is undone over time: core, parts and A ∪ B are
         // measured there, against the frame with its share of the move taken back out.
-        let placed = crate::morph::translated(&morph.b, morph.offset);
+        let placed = crate::geometry::translated(&morph.b, morph.offset);
         let union = boolean(&morph.a, &placed, OverlayRule::Union);
         let areas = [
             region_area(c),
@@ -185,7 +185,7 @@ impl<'a> Reference<'a> {
         let here = if morph.offset == kurbo::Vec2::ZERO {
             mr.clone()
         } else {
-            crate::morph::translated(&mr, morph.offset * t)
+            crate::geometry::translated(&mr, morph.offset * t)
         };
         let end_error = match end {
             End::Source => area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a),
