@@ -25,7 +25,7 @@ pub struct Choice {
     pub used: Used,
     /// Each candidate considered, with its score (lower is better).
     pub scores: Vec<(Used, f64)>,
-    /// Candidates not built at all, because one before them scored within [`TIE`] of 0 and no
+    /// Candidates not built at all, because one before them scored within `TIE` (10⁻⁹) of 0 and no
     /// later one could beat it.
     pub untried: usize,
     /// Area of the part.
@@ -179,7 +179,7 @@ fn score_instants(levels: &[f64]) -> Vec<f64> {
     us
 }
 
-/// [`score`], or a lower bound of it once that bound comes within [`TIE`] of `bound` (the
+/// [`score`], or a lower bound of it once that bound comes within `TIE` (10⁻⁹) of `bound` (the
 /// candidate cannot win then), or once the crossings pass 100 (`TANGLED`).
 pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     score_at(paths, part, bound, &even_instants())

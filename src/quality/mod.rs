@@ -252,7 +252,7 @@ pub fn crossing_depth(rings: &[Ring], e: &EdgeRef, f: &EdgeRef) -> f64 {
 const FOLD_ROWS: usize = 1024;
 
 /// Area where the rings' winding number is neither 0 nor the sign of their total area (folds:
-/// a region covered twice, or covered the wrong way round), measured along [`FOLD_ROWS`]
+/// a region covered twice, or covered the wrong way round), measured along 1,024
 /// horizontal lines across their box.
 pub fn fold_area(rings: &[Ring]) -> f64 {
     let total: f64 = rings.iter().map(|r| signed_area(r)).sum();
