@@ -64,12 +64,32 @@ pub struct Shape {
     pub fill: Paint,
 }
 
-/// Reads and parses one SVG file.
+/// Reads and parses one SVG file; `-` reads standard input (up to the same size limit).
 pub fn load(path: &Path) -> Result<Document> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
     };
+    if path.as_os_str() == "-" {
+        use std::io::Read as _;
+        let mut data = Vec::new();
+        std::io::stdin()
+            .lock()
+            .take(MAX_FILE_SIZE + 1)
+            .read_to_end(&mut data)
+            .map_err(|source| Error::Io {
+                path: "standard input".into(),
+                source,
+            })?;
+        if data.len() as u64 > MAX_FILE_SIZE {
+            return Err(Error::TooLarge {
+                path: "standard input".into(),
+                size: data.len() as u64,
+                limit: MAX_FILE_SIZE,
+            });
+        }
+        return parse(&data, Path::new("standard input"));
+    }
     let size = std::fs::metadata(path).map_err(io)?.len();
     if size > MAX_FILE_SIZE {
         return Err(Error::TooLarge {

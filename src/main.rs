@@ -11,9 +11,9 @@ use svgmorph::{input, Density, Easing, Error, Method, Morph, Options, PathShape}
 #[derive(Parser, Debug)]
 #[command(name = "svgmorph", version, about, long_about = None)]
 struct Args {
-    /// Source SVG (t = 0).
+    /// Source SVG (t = 0); "-" reads standard input.
     from: PathBuf,
-    /// Destination SVG (t = 1).
+    /// Destination SVG (t = 1); "-" reads standard input.
     to: PathBuf,
     /// Write the animated SVG here ("-" for standard output).
     #[arg(short, long, value_name = "FILE")]
@@ -25,7 +25,7 @@ struct Args {
     #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size)]
     size: (u32, u32),
     /// Vertex spacing in user units (overrides --points).
-    #[arg(long, value_name = "UNITS")]
+    #[arg(long, value_name = "UNITS", allow_hyphen_values = true)]
     spacing: Option<f64>,
     /// About how many vertices the longer outline gets.
     #[arg(long, value_name = "N", default_value_t = svgmorph::morph::DEFAULT_POINTS)]
@@ -39,7 +39,12 @@ struct Args {
     #[arg(long)]
     even_keyframes: bool,
     /// Seconds from source to destination.
-    #[arg(long, value_name = "SECONDS", default_value_t = 2.0)]
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value_t = 2.0,
+        allow_hyphen_values = true
+    )]
     duration: f64,
     /// How often to play: a count or "indefinite".
     #[arg(long, value_name = "N", default_value = "1")]
@@ -158,6 +163,7 @@ fn run(args: &Args) -> Result<(), Error> {
             }
         },
     };
+    check_paths(args)?;
     let density = match args.spacing {
         Some(s) if s.is_finite() && s > 0.0 => Density::Spacing(s),
         Some(_) => return Err(Error::Usage("--spacing must be a positive number".into())),
@@ -167,6 +173,22 @@ fn run(args: &Args) -> Result<(), Error> {
     // Both files at once, one per core; the source's error, if both fail, is the one told.
     let (a, b) = rayon::join(|| input::load(&args.from), || input::load(&args.to));
     let (a, mut b) = (a?, b?);
+    if !args.quiet && same_file(&args.from, &args.to) {
+        eprintln!(
+            "svgmorph: warning: {} is both the source and the destination: the animation stands still",
+            args.from.display()
+        );
+    }
+    // A spinner on a terminal while a long morph is built and written (indicatif draws
+    // nothing when standard error is not one).
+    let spinner = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let s = indicatif::ProgressBar::new_spinner().with_message("morphing");
+        s.enable_steady_tick(std::time::Duration::from_millis(120));
+        s
+    };
+    let _clear = ClearOnDrop(spinner.clone());
     if !args.quiet {
         for d in [&a, &b] {
             for w in &d.warnings {
@@ -188,6 +210,7 @@ fn run(args: &Args) -> Result<(), Error> {
         let m = Morph::new(&ra, &rb, &options).map_err(|e| name_pair(e, args))?;
         morphs.push((m, fills));
     }
+    spinner.set_message("writing");
     if args.explain {
         for (m, _) in &morphs {
             explain(m);
@@ -222,6 +245,7 @@ fn run(args: &Args) -> Result<(), Error> {
             output::write_atomic(out, svg.as_bytes())?;
         }
     }
+    spinner.finish_and_clear();
     if let Some(dir) = &args.frames {
         // A progress bar on a terminal (indicatif draws nothing when standard error is not one).
         let bar = if args.quiet {
@@ -254,6 +278,67 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+/// Clears a progress line when dropped, on an error too, so the message is not left behind it.
+struct ClearOnDrop(indicatif::ProgressBar);
+
+impl Drop for ClearOnDrop {
+    fn drop(&mut self) {
+        self.0.finish_and_clear();
+    }
+}
+
+/// Whether two paths name one file (both exist and are the same file).
+fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// The output extensions svgmorph writes.
+const WRITTEN_EXTENSIONS: [&str; 1] = ["svg"];
+
+/// Refuses outputs that would overwrite an input, or that name a format svgmorph does not write,
+/// and two inputs both read from standard input.
+fn check_paths(args: &Args) -> Result<(), Error> {
+    if args.from.as_os_str() == "-" && args.to.as_os_str() == "-" {
+        return Err(Error::Usage(
+            "only one of FROM and TO can be read from standard input (-)".into(),
+        ));
+    }
+    let Some(out) = &args.output else {
+        return Ok(());
+    };
+    if out.as_os_str() == "-" {
+        return Ok(());
+    }
+    for input in [&args.from, &args.to] {
+        if same_file(out, input) {
+            return Err(Error::Usage(format!(
+                "-o {} is an input file; choose another output",
+                out.display()
+            )));
+        }
+    }
+    // A device or pipe (/dev/stdout) is written as it is, whatever its name.
+    if std::fs::metadata(out).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        return Ok(());
+    }
+    let ext = out
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext {
+        Some(e) if WRITTEN_EXTENSIONS.contains(&e.as_str()) => Ok(()),
+        other => Err(Error::Usage(format!(
+            "-o {}: svgmorph writes animated SVG (.svg), not {}",
+            out.display(),
+            other.map_or("files without an extension".to_string(), |e| format!(
+                ".{e} files"
+            ))
+        ))),
+    }
 }
 
 /// How the shapes of the two documents are paired.

@@ -553,3 +553,166 @@ fn documents_of_different_sizes_are_fitted_by_height_unless_kept() {
     let o = svgmorph(&[&from, &to, "-o", "-", "--scale", "half"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn output_into_a_missing_folder_creates_it() {
+    let dir = scratch("missing-folder");
+    let out = dir.join("a/b/anim.svg");
+    succeeds(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "-o",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(std::fs::read_to_string(&out).unwrap().contains("<animate"));
+    // A folder that cannot be made is one line naming the output, never a temporary file.
+    let blocker = dir.join("file");
+    std::fs::write(&blocker, "x").unwrap();
+    let out = blocker.join("anim.svg");
+    let o = svgmorph(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        !err.contains(".tmp") && !err.contains(".svgmorph-"),
+        "{err}"
+    );
+    assert!(err.contains("file"), "{err}");
+}
+
+#[test]
+fn an_output_naming_an_input_is_refused_and_the_input_kept() {
+    let dir = scratch("output-is-input");
+    let input = dir.join("body.svg");
+    std::fs::copy(corpus("synthetic/body.svg"), &input).unwrap();
+    let before = std::fs::read(&input).unwrap();
+    let i = input.to_str().unwrap();
+    for args in [
+        vec![i, &corpus("synthetic/tentacles.svg"), "-o", i],
+        vec![&corpus("synthetic/tentacles.svg"), i, "-o", i],
+    ] {
+        let o = svgmorph(&args);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains("is an input file"), "{}", stderr(&o));
+        assert_eq!(std::fs::read(&input).unwrap(), before, "input clobbered");
+    }
+}
+
+#[test]
+fn an_output_format_not_written_is_refused() {
+    let dir = scratch("extension");
+    for name in ["anim.gif", "anim.json", "anim"] {
+        let out = dir.join(name);
+        let o = svgmorph(&[
+            &data("square-24.svg"),
+            &data("disc.svg"),
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
+        assert!(stderr(&o).contains("writes animated SVG"), "{}", stderr(&o));
+        assert!(!out.exists(), "{name} written");
+    }
+    // Upper case is fine.
+    succeeds(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "-o",
+        dir.join("ANIM.SVG").to_str().unwrap(),
+        "-q",
+    ]);
+}
+
+#[test]
+fn old_frames_beyond_the_new_count_are_removed() {
+    let dir = scratch("stale-frames");
+    let frames = dir.join("frames");
+    std::fs::create_dir_all(&frames).unwrap();
+    for i in 0..12 {
+        std::fs::write(frames.join(format!("frame-{i:04}.png")), "old").unwrap();
+    }
+    std::fs::write(frames.join("notes.txt"), "mine").unwrap();
+    succeeds(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "--frames",
+        frames.to_str().unwrap(),
+        "--keyframes",
+        "5",
+        "--size",
+        "32x32",
+        "-q",
+    ]);
+    let mut names: Vec<String> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "frame-0000.png",
+            "frame-0001.png",
+            "frame-0002.png",
+            "frame-0003.png",
+            "frame-0004.png",
+            "notes.txt"
+        ]
+    );
+    assert_ne!(
+        std::fs::read(frames.join("frame-0000.png")).unwrap(),
+        b"old"
+    );
+}
+
+#[test]
+fn a_negative_duration_gets_the_tools_own_message() {
+    for flag in ["--duration", "--spacing"] {
+        let o = svgmorph(&[
+            &data("square-24.svg"),
+            &data("disc.svg"),
+            "-o",
+            "-",
+            flag,
+            "-1",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains("positive number"), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_dash_reads_standard_input_and_the_same_file_twice_is_told() {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_svgmorph"))
+        .args(["-", &data("disc.svg"), "-o", "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(&std::fs::read(data("square-24.svg")).unwrap())
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let from_stdin = o.stdout;
+    let from_file = succeeds(&[&data("square-24.svg"), &data("disc.svg"), "-o", "-"]).stdout;
+    assert_eq!(from_stdin, from_file);
+    let o = svgmorph(&["-", "-", "-o", "-"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = succeeds(&[&data("disc.svg"), &data("disc.svg"), "-o", "-"]);
+    assert!(
+        stderr(&o).contains("both the source and the destination"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -47,7 +47,9 @@ pub fn render_layers(
 
 /// Writes `count` frames `frame-0000.png`, … into `dir` (created if missing), evenly spaced in
 /// wall time with the given easing, calling `done` after each frame is written (from any
-/// thread, in any order: for a progress bar); returns the files written.
+/// thread, in any order: for a progress bar); returns the files written. Frames of an earlier
+/// run beyond `count` (`frame-NNNN.png` with a higher number) are removed once the new ones are
+/// written, so the folder holds one animation.
 pub fn write_frames(
     layers: &[Layer],
     view_box: Rect,
@@ -61,7 +63,7 @@ pub fn write_frames(
         path: dir.to_path_buf(),
         source,
     })?;
-    key_times(count)
+    let written: Vec<PathBuf> = key_times(count)
         .into_par_iter()
         .enumerate()
         .map(|(i, x)| {
@@ -74,7 +76,37 @@ pub fn write_frames(
             done();
             Ok(path)
         })
-        .collect()
+        .collect::<Result<_>>()?;
+    remove_stale_frames(dir, written.len())?;
+    Ok(written)
+}
+
+/// Removes `frame-NNNN.png` files numbered `count` or more from `dir`.
+fn remove_stale_frames(dir: &Path, count: usize) -> Result<()> {
+    let io = |source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
+    for entry in std::fs::read_dir(dir).map_err(io)? {
+        let entry = entry.map_err(io)?;
+        let name = entry.file_name();
+        let Some(n) = name
+            .to_str()
+            .and_then(|n| n.strip_prefix("frame-"))
+            .and_then(|n| n.strip_suffix(".png"))
+            .filter(|n| n.len() >= 4 && n.bytes().all(|b| b.is_ascii_digit()))
+            .and_then(|n| n.parse::<usize>().ok())
+        else {
+            continue;
+        };
+        if n >= count && entry.file_type().is_ok_and(|t| t.is_file()) {
+            std::fs::remove_file(entry.path()).map_err(|source| Error::Io {
+                path: entry.path(),
+                source,
+            })?;
+        }
+    }
+    Ok(())
 }
 
 /// Renders the morph at the given morph times side by side, `cell` pixels square each, on a

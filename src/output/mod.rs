@@ -174,8 +174,17 @@ pub fn rounding_error(decimals: usize) -> f64 {
     std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(decimals.min(MAX_DECIMALS) as i32))
 }
 
-/// Writes `data` to `path` through a temporary file in the same folder, then renames it, so
-/// that a failure never leaves a half-written or clobbered file.
+/// The message of an I/O error without the path some crates append to it ("… at path …").
+fn plain(e: &std::io::Error) -> String {
+    let s = e.to_string();
+    match s.find(" at path ") {
+        Some(i) => s[..i].to_string(),
+        None => s,
+    }
+}
+
+/// Writes `data` to `path` through a temporary file in the same folder (made if missing), then
+/// renames it, so that a failure never leaves a half-written or clobbered file.
 ///
 /// A path that exists but is not a regular file (a device such as `/dev/null`, a pipe) is
 /// written in place: renaming over it would replace the device with a file.
@@ -206,6 +215,13 @@ fn write_replacing(path: &Path, data: &[u8], sync: bool) -> Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
+    // A missing folder is made, as for frames.
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    // Errors name the file asked for, never the temporary one.
+    let io = |e: std::io::Error| io(std::io::Error::new(e.kind(), plain(&e)));
     // A new file gets the permissions any program's would (0666 less the umask), a replaced
     // file keeps its own, not a temporary file's owner-only ones.
     let permissions = std::fs::metadata(path).map(|m| m.permissions()).ok();
