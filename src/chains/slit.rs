@@ -1,0 +1,236 @@
+//! Slits: a part round the inner shape, or one with holes, opened along the shortest clear
+//! slit to its outline.
+
+use super::*;
+
+/// A part around a whole core ring (the ring is one of its holes), cut open along the shortest
+/// slit from the core ring to the part's outer outline; its other holes are joined to C_out.
+pub(super) fn slit_part(
+    core: &Ring,
+    outer: &Ring,
+    other_holes: &[Ring],
+    kind: PartKind,
+) -> (Part, Run) {
+    let (mut best, mut ia, mut ib) = (f64::INFINITY, 0, 0);
+    for (i, p) in core.iter().enumerate() {
+        for (j, q) in outer.iter().enumerate() {
+            let d = p.distance_squared(*q);
+            if d < best {
+                (best, ia, ib) = (d, i, j);
+            }
+        }
+    }
+    let n = core.len();
+    let c_in: Vec<Point> = (0..=n).map(|k| core[(ia + k) % n]).collect();
+    let m = outer.len();
+    // The outer outline has the core ring's orientation (i_overlay gives outer rings one sense).
+    let mut c_out = vec![core[ia]];
+    c_out.extend((0..=m).map(|k| outer[(ib + k) % m]));
+    c_out.push(core[ia]);
+    if !other_holes.is_empty() {
+        c_out = splice_holes(c_out, other_holes, signed_area(outer));
+    }
+    let run = Run {
+        border: Border::Part(0),
+        chain: c_in.clone(),
+    };
+    (Part { kind, c_out, c_in }, run)
+}
+
+/// How many more candidate slits [`slit_open`] tries, shortest first, when the eight shortest
+/// are all blocked.
+pub(super) const SLIT_TRIES: usize = 512;
+
+/// Joins each hole to a closed outline by a slit: the shortest segment between a vertex of
+/// the hole and a vertex of the outline that crosses no edge of either, or of the other holes
+/// (of the eight shortest candidates), between vertices off the core where there are some. The
+/// outline runs out along the slit, round the hole against the outline's sense, and back.
+/// `None` when a hole has no such slit.
+pub(super) fn slit_open(
+    outline: &Ring,
+    holes: &[Ring],
+    core_edges: &HashSet<(Key, Key)>,
+) -> Option<Ring> {
+    use crate::geometry::polygon::segments_cross;
+    // A vertex off the core on both its edges: a slit from it leaves the stretches of core
+    // whole (a slit from a whole core ring has to start on it).
+    let free = |r: &Ring, i: usize| {
+        let n = r.len();
+        !core_edges.contains(&edge_key(r[(i + n - 1) % n], r[i]))
+            && !core_edges.contains(&edge_key(r[i], r[(i + 1) % n]))
+    };
+    let mut ring = outline.clone();
+    for (k, hole) in holes.iter().enumerate() {
+        let mut h = hole.clone();
+        if signed_area(&h) * signed_area(outline) > 0.0 {
+            h.reverse();
+        }
+        // A hole that touches the ring so far (another hole of the part, where two pieces of
+        // the core touch) is joined there, by a slit of no length: the point is a pinch of
+        // the core, where cutting apart can start.
+        let touching = (0..ring.len()).find_map(|i| {
+            let at = key(ring[i]);
+            h.iter().position(|q| key(*q) == at).map(|j| (i, j))
+        });
+        if let Some((i, j)) = touching {
+            let mut out = ring[..=i].to_vec();
+            out.extend((1..=h.len()).map(|m| h[(j + m) % h.len()]));
+            out.extend_from_slice(&ring[i + 1..]);
+            ring = out;
+            continue;
+        }
+        let (ring_free, h_free): (Vec<bool>, Vec<bool>) = (
+            (0..ring.len()).map(|i| free(&ring, i)).collect(),
+            (0..h.len()).map(|j| free(&h, j)).collect(),
+        );
+        let any_free = |v: &[bool]| v.iter().any(|&f| f);
+        let (need_i, need_j) = (any_free(&ring_free), any_free(&h_free));
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
+        for (i, p) in ring.iter().enumerate() {
+            if need_i && !ring_free[i] {
+                continue;
+            }
+            for (j, q) in h.iter().enumerate() {
+                if need_j && !h_free[j] {
+                    continue;
+                }
+                pairs.push((p.distance_squared(*q), i, j));
+            }
+        }
+        let take = pairs.len().min(8);
+        if take == 0 {
+            return None;
+        }
+        let clear = |a: Point, b: Point| {
+            std::iter::once(&ring)
+                .chain(holes[k..].iter())
+                .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
+        };
+        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
+        let mut nearest = pairs[..take].to_vec();
+        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // Where the eight shortest are all blocked (a hole deep in a bay of the outline), the
+        // next shortest, up to a few hundred.
+        let found = nearest
+            .iter()
+            .find(|&&(_, i, j)| clear(ring[i], h[j]))
+            .copied()
+            .or_else(|| {
+                pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+                pairs
+                    .iter()
+                    .skip(take)
+                    .take(SLIT_TRIES)
+                    .find(|&&(_, i, j)| clear(ring[i], h[j]))
+                    .copied()
+            });
+        // And where every slit between vertices off the core is blocked, any vertices.
+        let found = found.or_else(|| {
+            if !(need_i || need_j) {
+                return None;
+            }
+            let mut all: Vec<(f64, usize, usize)> = (0..ring.len())
+                .flat_map(|i| (0..h.len()).map(move |j| (i, j)))
+                .map(|(i, j)| (ring[i].distance_squared(h[j]), i, j))
+                .collect();
+            all.sort_by(|a, b| a.0.total_cmp(&b.0));
+            all.into_iter()
+                .take(SLIT_TRIES)
+                .find(|&(_, i, j)| clear(ring[i], h[j]))
+        });
+        let (_, mut i, mut j) = found?;
+        // A slit from the foot of an earlier one (on an outline with few vertices, the same
+        // nearest corner for every hole) leaves pieces of no width between them that no cut
+        // can part: a slit to the nearest point of an edge off the core is taken instead.
+        let at = key(ring[i]);
+        if ring.iter().filter(|p| key(**p) == at).count() > 1 {
+            let n = ring.len();
+            // Not on an earlier slit either: the ring runs along it both ways.
+            let directed: HashSet<(Key, Key)> = (0..n)
+                .map(|e| (key(ring[e]), key(ring[(e + 1) % n])))
+                .collect();
+            let mut feet: Vec<(f64, usize, usize, Point)> = Vec::new();
+            for e in 0..n {
+                let (a, b) = (ring[e], ring[(e + 1) % n]);
+                let len2 = (b - a).hypot2();
+                if len2 == 0.0
+                    || core_edges.contains(&edge_key(a, b))
+                    || directed.contains(&(key(b), key(a)))
+                {
+                    continue;
+                }
+                for (jj, q) in h.iter().enumerate() {
+                    if need_j && !h_free[jj] {
+                        continue;
+                    }
+                    let u = crate::geometry::polygon::segment_share(*q, a, b);
+                    if u > 1e-6 && u < 1.0 - 1e-6 {
+                        let f = a + (b - a) * u;
+                        feet.push((f.distance_squared(*q), e, jj, f));
+                    }
+                }
+            }
+            feet.sort_by(|x, y| x.0.total_cmp(&y.0));
+            if let Some(&(_, e, jj, f)) = feet
+                .iter()
+                .take(SLIT_TRIES)
+                .find(|&&(_, _, jj, f)| clear(f, h[jj]))
+            {
+                ring.insert(e + 1, f);
+                (i, j) = (e + 1, jj);
+            }
+        }
+        let mut out = ring[..=i].to_vec();
+        out.extend((0..=h.len()).map(|m| h[(j + m) % h.len()]));
+        out.extend_from_slice(&ring[i..]);
+        ring = out;
+    }
+    Some(ring)
+}
+
+/// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
+pub(super) fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
+    let edges = core_ring_edges(core);
+    if !edge_keys(outline).any(|e| edges.contains(&e)) {
+        return None;
+    }
+    let mut seen: HashMap<Key, usize> = HashMap::default();
+    for p in outline {
+        *seen.entry(key(*p)).or_default() += 1;
+    }
+    core.iter()
+        .position(|p| seen.get(&key(*p)).is_some_and(|&c| c >= 2))
+}
+
+pub(super) fn core_ring_edges(ring: &Ring) -> rustc_hash::FxHashSet<(Key, Key)> {
+    edge_keys(ring).collect()
+}
+
+/// Joins holes to an open chain by slits: each hole, walked against the sense `sense` of the
+/// outline it lies in (the sign of that outline's area), is spliced in at the interior chain
+/// vertex nearest to it, out along the slit, round the hole and back. The chain's ends stay.
+pub(super) fn splice_holes(mut chain: Vec<Point>, holes: &[Ring], sense: f64) -> Vec<Point> {
+    for hole in holes {
+        if chain.len() < 3 || hole.len() < 3 {
+            continue;
+        }
+        let mut h = hole.clone();
+        if signed_area(&h) * sense > 0.0 {
+            h.reverse();
+        }
+        let (mut best, mut ci, mut hj) = (f64::INFINITY, 1, 0);
+        for (i, p) in chain.iter().enumerate().take(chain.len() - 1).skip(1) {
+            for (j, q) in h.iter().enumerate() {
+                let d = p.distance_squared(*q);
+                if d < best {
+                    (best, ci, hj) = (d, i, j);
+                }
+            }
+        }
+        let mut out = chain[..=ci].to_vec();
+        out.extend((0..=h.len()).map(|k| h[(hj + k) % h.len()]));
+        out.extend_from_slice(&chain[ci..]);
+        chain = out;
+    }
+    chain
+}
