@@ -186,8 +186,8 @@ pub struct Keyframes {
 /// Places the keyframes of `morphs` as `anim` asks ([`Placement`]).
 ///
 /// Adaptive placement starts from ⌈n/2⌉ even keyframes. A player moves every vertex in a
-/// straight line between two keyframes; at a quarter, half and three quarters of each
-/// interval that line is compared with the morph, and the interval that strays farthest (the
+/// straight line between two keyframes; half way through each interval that line is
+/// compared with the morph, and the interval that strays farthest (the
 /// largest distance of a vertex from its place) gets a keyframe at its middle, until `n`
 /// keyframes are placed or no interval strays by more than the rounding error of the
 /// precision. Where paths bend (round the core, along a curled part) that is where the
@@ -212,7 +212,7 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         .unwrap_or_else(|| super::decimals_for(view_box));
     let tol = super::rounding_error(decimals);
     // Every interval: its ends (indices into `pts`), the morph at its middle, and how far the
-    // straight line strays from the morph at its quarter, half and three quarters.
+    // straight line strays from the morph there.
     struct Interval {
         x0: f64,
         x1: f64,
@@ -224,12 +224,9 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
     }
     let mut pts: Vec<(f64, Vec<Vec<Ring>>)> = times.into_iter().zip(frames).collect();
     let make = |x0: f64, x1: f64, f0: usize, f1: usize, pts: &[(f64, Vec<Vec<Ring>>)]| {
-        let [q0, mid, q1] = [0.25, 0.5, 0.75].map(|s| at(x0 + (x1 - x0) * s));
+        let mid = at(0.5 * (x0 + x1));
         let (a, b) = (&pts[f0].1, &pts[f1].1);
-        let stray = [(0.25, &q0), (0.5, &mid), (0.75, &q1)]
-            .iter()
-            .map(|&(s, m)| stray(a, b, s, m))
-            .fold(0.0, f64::max);
+        let stray = stray(a, b, 0.5, &mid);
         // A straight line that crosses an outline where the morph does not (a front sliding
         // along a bent neighbour cuts its corners) comes first, however little it strays.
         let crosses = stray > tol && played_crosses(a, b, &mid);
@@ -320,12 +317,13 @@ type Frame = Vec<Vec<Ring>>;
 /// A half interval that strays more than this share of its whole is searched for a jump.
 const JUMP_SHARE: f64 = 0.45;
 
-/// Bisection steps of a jump search: the instant is found to 2^−40 of the interval.
-const JUMP_STEPS: usize = 40;
+/// Bisection steps of a jump search: the instant is found to 2^−24 of the interval (key times
+/// are written to 10^−6).
+const JUMP_STEPS: usize = 24;
 
 /// Where the morph `at` jumps inside [x0, x1]: the instant, and the frames just before and
 /// just after it. The interval is halved towards the half whose ends lie farther apart
-/// (the largest distance a vertex moves between them) until it is 2^−40 as wide; if the
+/// (the largest distance a vertex moves between them) until it is 2^−24 as wide; if the
 /// frames on either side still lie more than `tol` apart, that is a jump.
 fn find_jump(
     at: &(impl Fn(f64) -> Vec<Vec<Ring>> + Sync),
