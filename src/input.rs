@@ -378,6 +378,79 @@ pub fn place_scaled(a: &Document, b: &mut Document, scale: Scale) -> Rect {
     a.view_box.union(b.view_box)
 }
 
+/// How the shapes of the two documents are paired.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Pairing {
+    /// Each document is one region, drawn in the first shape's paint.
+    #[default]
+    Union,
+    /// The i-th shape morphs into the i-th, each with its own paint.
+    Order,
+    /// Shapes with the same element id morph into each other, in the source's order.
+    Id,
+}
+
+/// The pairs of regions to morph, with their paints at t = 0 and t = 1. Unmatched shapes morph
+/// from or to nothing: they grow from, or shrink to, points inside them.
+pub fn pairs(a: &Document, b: &Document, how: Pairing) -> Vec<(Region, Region, (Paint, Paint))> {
+    let vanish = |s: &Shape| (s.region.clone(), Vec::new(), (s.fill, s.fill));
+    let appear = |s: &Shape| (Vec::new(), s.region.clone(), (s.fill, s.fill));
+    match how {
+        Pairing::Union => vec![(a.region.clone(), b.region.clone(), (a.fill, b.fill))],
+        Pairing::Order => {
+            let n = a.shapes.len().max(b.shapes.len());
+            (0..n)
+                .map(|i| match (a.shapes.get(i), b.shapes.get(i)) {
+                    (Some(x), Some(y)) => (x.region.clone(), y.region.clone(), (x.fill, y.fill)),
+                    (Some(x), None) => vanish(x),
+                    (None, Some(y)) => appear(y),
+                    (None, None) => unreachable!("i < max of both lengths"),
+                })
+                .collect()
+        }
+        Pairing::Id => {
+            let mut out = Vec::new();
+            let mut used = vec![false; b.shapes.len()];
+            for x in &a.shapes {
+                let hit = (!x.id.is_empty())
+                    .then(|| b.shapes.iter().position(|y| y.id == x.id))
+                    .flatten();
+                match hit {
+                    Some(j) if !used[j] => {
+                        used[j] = true;
+                        out.push((
+                            x.region.clone(),
+                            b.shapes[j].region.clone(),
+                            (x.fill, b.shapes[j].fill),
+                        ));
+                    }
+                    _ => out.push(vanish(x)),
+                }
+            }
+            out.extend(
+                b.shapes
+                    .iter()
+                    .zip(&used)
+                    .filter(|(_, u)| !**u)
+                    .map(|(y, _)| appear(y)),
+            );
+            out
+        }
+    }
+}
+
+impl std::str::FromStr for Pairing {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "union" => Ok(Pairing::Union),
+            "order" => Ok(Pairing::Order),
+            "id" => Ok(Pairing::Id),
+            _ => Err(format!("unknown pairing '{s}' (union, order, id)")),
+        }
+    }
+}
+
 /// The root viewBox and the map from usvg's canvas units back to user units.
 fn view_box_of(xml: &usvg::roxmltree::Document, width: f64, height: f64) -> (Rect, Affine) {
     let root = xml.root_element();

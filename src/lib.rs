@@ -14,6 +14,8 @@
 //! 7. [`timeline`]: easing and keyframes.
 //! 8. [`output`]: animated SVG (SMIL) and PNG frames (resvg).
 //!
+//! [`Scene`] is the front door from two SVG documents to the written animation.
+//!
 //! ```
 //! use svgmorph::{Morph, Options, geometry::Point};
 //! let square = |x: f64| vec![vec![vec![
@@ -36,9 +38,11 @@ pub mod output;
 pub mod overlap;
 pub mod paths;
 pub mod quality;
+pub mod scene;
 pub mod timeline;
 
 pub use error::{Error, Result};
 pub use morph::{Density, Morph, Options};
 pub use paths::{Method, PathShape};
+pub use scene::{Morphed, Scene};
 pub use timeline::Easing;

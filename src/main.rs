@@ -86,8 +86,8 @@ struct Args {
     core: svgmorph::overlap::CoreChoice,
     /// How shapes pair up: union (each document one region), order (the i-th shape into the
     /// i-th) or id (by element id); unmatched shapes grow from or shrink to a point.
-    #[arg(long, value_enum, default_value = "union")]
-    pair: Pairing,
+    #[arg(long, default_value = "union")]
+    pair: input::Pairing,
     /// How the destination is sized: fit (its viewBox scaled to the source's height) or keep
     /// (both documents in their own user units).
     #[arg(long, value_name = "fit|keep", default_value = "fit")]
@@ -170,9 +170,7 @@ fn run(args: &Args) -> Result<(), Error> {
         None if args.points >= 8 => Density::Points(args.points),
         None => return Err(Error::Usage("--points must be at least 8".into())),
     };
-    // Both files at once, one per core; the source's error, if both fail, is the one told.
-    let (a, b) = rayon::join(|| input::load(&args.from), || input::load(&args.to));
-    let (a, mut b) = (a?, b?);
+    let scene = svgmorph::Scene::load(&args.from, &args.to, args.scale)?;
     if !args.quiet && same_file(&args.from, &args.to) {
         eprintln!(
             "svgmorph: warning: {} is both the source and the destination: the animation stands still",
@@ -190,13 +188,13 @@ fn run(args: &Args) -> Result<(), Error> {
     };
     let _clear = ClearOnDrop(spinner.clone());
     if !args.quiet {
-        for d in [&a, &b] {
+        for d in [&scene.a, &scene.b] {
             for w in &d.warnings {
                 eprintln!("svgmorph: warning: {}: {w}", d.path.display());
             }
         }
     }
-    let view_box = input::place_scaled(&a, &mut b, args.scale);
+    let view_box = scene.view_box;
     let options = Options {
         density,
         method: args.method,
@@ -205,14 +203,11 @@ fn run(args: &Args) -> Result<(), Error> {
         offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
         core: args.core,
     };
-    let mut morphs: Vec<(Morph, (input::Paint, input::Paint))> = Vec::new();
-    for (ra, rb, fills) in pairs(&a, &b, args.pair) {
-        let m = Morph::new(&ra, &rb, &options).map_err(|e| name_pair(e, args))?;
-        morphs.push((m, fills));
-    }
+    let morphed = scene.morph_paired(&options, args.pair)?;
+    let morphs = &morphed.layers;
     spinner.set_message("writing");
     if args.explain {
-        for (m, _) in &morphs {
+        for (m, _) in morphs {
             explain(m);
         }
     }
@@ -341,72 +336,6 @@ fn check_paths(args: &Args) -> Result<(), Error> {
     }
 }
 
-/// How the shapes of the two documents are paired.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum Pairing {
-    /// Each document is one region, drawn in the first shape's paint.
-    Union,
-    /// The i-th shape morphs into the i-th, each with its own paint.
-    Order,
-    /// Shapes with the same element id morph into each other, in the source's order.
-    Id,
-}
-
-type Region = svgmorph::geometry::Region;
-
-/// The pairs of regions to morph, with their paints. Unmatched shapes morph from or to
-/// nothing: they grow from, or shrink to, points inside them.
-fn pairs(
-    a: &input::Document,
-    b: &input::Document,
-    how: Pairing,
-) -> Vec<(Region, Region, (input::Paint, input::Paint))> {
-    let vanish = |s: &input::Shape| (s.region.clone(), Vec::new(), (s.fill, s.fill));
-    let appear = |s: &input::Shape| (Vec::new(), s.region.clone(), (s.fill, s.fill));
-    match how {
-        Pairing::Union => vec![(a.region.clone(), b.region.clone(), (a.fill, b.fill))],
-        Pairing::Order => {
-            let n = a.shapes.len().max(b.shapes.len());
-            (0..n)
-                .map(|i| match (a.shapes.get(i), b.shapes.get(i)) {
-                    (Some(x), Some(y)) => (x.region.clone(), y.region.clone(), (x.fill, y.fill)),
-                    (Some(x), None) => vanish(x),
-                    (None, Some(y)) => appear(y),
-                    (None, None) => unreachable!("i < max of both lengths"),
-                })
-                .collect()
-        }
-        Pairing::Id => {
-            let mut out = Vec::new();
-            let mut used = vec![false; b.shapes.len()];
-            for x in &a.shapes {
-                let hit = (!x.id.is_empty())
-                    .then(|| b.shapes.iter().position(|y| y.id == x.id))
-                    .flatten();
-                match hit {
-                    Some(j) if !used[j] => {
-                        used[j] = true;
-                        out.push((
-                            x.region.clone(),
-                            b.shapes[j].region.clone(),
-                            (x.fill, b.shapes[j].fill),
-                        ));
-                    }
-                    _ => out.push(vanish(x)),
-                }
-            }
-            out.extend(
-                b.shapes
-                    .iter()
-                    .zip(&used)
-                    .filter(|(_, u)| !**u)
-                    .map(|(y, _)| appear(y)),
-            );
-            out
-        }
-    }
-}
-
 /// Prints why each part got its method, to standard error.
 fn explain(morph: &Morph) {
     use svgmorph::chains::PartKind;
@@ -450,15 +379,5 @@ fn explain(morph: &Morph) {
             c.used,
             scores.join(", ")
         );
-    }
-}
-
-/// Errors about the pair (not one file) name both files.
-fn name_pair(e: Error, args: &Args) -> Error {
-    let pair = format!("{} -> {}", args.from.display(), args.to.display());
-    match e {
-        Error::NoCrossing(m) => Error::NoCrossing(format!("{pair}: {m}")),
-        Error::Unsupported(m) => Error::Unsupported(format!("{pair}: {m}")),
-        other => other,
     }
 }
