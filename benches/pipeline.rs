@@ -81,10 +81,7 @@ fn corpus_pair() -> Option<(Region, Region)> {
 }
 
 fn options(points: usize) -> Options {
-    Options {
-        density: Density::Points(points),
-        ..Options::default()
-    }
+    Options::default().with_density(Density::Points(points))
 }
 
 fn anim() -> Animation {

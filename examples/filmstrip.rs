@@ -46,11 +46,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             match Morph::new(
                 &a.region,
                 &b.region,
-                &Options {
-                    method,
-                    shape,
-                    ..Options::default()
-                },
+                &Options::default().with_method(method).with_shape(shape),
             ) {
                 Ok(m) => rows.push((filmstrip(&m, vb, (a.fill, b.fill), &times, cell)?, k == 0)),
                 Err(e) => {

@@ -16,14 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         _ => PathShape::Auto,
     };
     input::place(&a, &mut b);
-    let m = Morph::new(
-        &a.region,
-        &b.region,
-        &Options {
-            shape,
-            ..Options::default()
-        },
-    )?;
+    let m = Morph::new(&a.region, &b.region, &Options::default().with_shape(shape))?;
     println!(
         "{:>6} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8}",
         "t", "cross", "core", "outside", "P left", "Q grown", "end_err"

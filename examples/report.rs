@@ -84,11 +84,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let da = input::load(format!("{corpus}/{a}").as_ref())?;
                 let mut db = input::load(format!("{corpus}/{b}").as_ref())?;
                 input::place(&da, &mut db);
-                let options = Options {
-                    method,
-                    shape,
-                    ..Options::default()
-                };
+                let options = Options::default().with_method(method).with_shape(shape);
                 let m = Morph::new(&da.region, &db.region, &options)?;
                 Ok(measure(&m, 30))
             })();

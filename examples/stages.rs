@@ -17,10 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (a, mut b) = (a?, b?);
     let vb = input::place(&a, &mut b);
     let t1 = Instant::now();
-    let options = Options {
-        density: Density::Points(n),
-        ..Default::default()
-    };
+    let options = Options::default().with_density(Density::Points(n));
     let m = Morph::new(&a.region, &b.region, &options)?;
     let t2 = Instant::now();
     let anim = smil::Animation {

@@ -195,14 +195,13 @@ fn run(args: &Args) -> Result<(), Error> {
         }
     }
     let view_box = scene.view_box;
-    let options = Options {
-        density,
-        method: args.method,
-        shape: args.paths,
-        strict: args.strict,
-        offset: args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)),
-        core: args.core,
-    };
+    let options = Options::default()
+        .with_density(density)
+        .with_method(args.method)
+        .with_shape(args.paths)
+        .with_strict(args.strict)
+        .with_offset(args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)))
+        .with_core(args.core);
     let morphed = scene.morph_paired(&options, args.pair)?;
     let morphs = &morphed.layers;
     spinner.set_message("writing");

@@ -26,8 +26,19 @@ pub const END_TOLERANCE: f64 = 0.01;
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
 
-/// How to build a morph.
+/// How to build a morph: start from [`Options::default`] and change what differs with the
+/// `with_*` setters (new settings may be added, so the fields are not built by hand outside
+/// the crate).
+///
+/// ```
+/// use svgmorph::{Density, Method, Options};
+/// let options = Options::default()
+///     .with_density(Density::Points(2000))
+///     .with_method(Method::Perimeter);
+/// assert_eq!(options.method, Method::Perimeter);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Options {
     /// Resampling density: a spacing in user units, or a target vertex count.
     pub density: Density,
@@ -57,6 +68,45 @@ impl Default for Options {
             offset: None,
             core: CoreChoice::All,
         }
+    }
+}
+
+impl Options {
+    /// With this resampling density.
+    pub fn with_density(mut self, density: Density) -> Options {
+        self.density = density;
+        self
+    }
+
+    /// With this path method for every part.
+    pub fn with_method(mut self, method: Method) -> Options {
+        self.method = method;
+        self
+    }
+
+    /// With Perimeter paths of this shape.
+    pub fn with_shape(mut self, shape: PathShape) -> Options {
+        self.shape = shape;
+        self
+    }
+
+    /// Refusing (or not) shapes whose outlines do not cross.
+    pub fn with_strict(mut self, strict: bool) -> Options {
+        self.strict = strict;
+        self
+    }
+
+    /// With the destination moved by `offset` for the morph (`None`: where drawn, or moved
+    /// to overlap if the shapes are apart).
+    pub fn with_offset(mut self, offset: Option<Vec2>) -> Options {
+        self.offset = offset;
+        self
+    }
+
+    /// With these components of the overlap as the core.
+    pub fn with_core(mut self, core: CoreChoice) -> Options {
+        self.core = core;
+        self
     }
 }
 

@@ -305,10 +305,7 @@ fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
         assert!(s.min_core_coverage > 0.99, "{s:?}");
         assert!(s.max_outside < 0.01, "{s:?}");
     }
-    let strict = svgmorph::Options {
-        strict: true,
-        ..Default::default()
-    };
+    let strict = svgmorph::Options::default().with_strict(true);
     assert!(svgmorph::Morph::new(&frame, &disc, &strict).is_err());
 }
 

@@ -12,10 +12,7 @@ fn morph_with(pair: &common::Pair, method: Method) -> svgmorph::Result<Morph> {
     Morph::new(
         &a.region,
         &b.region,
-        &Options {
-            method,
-            ..Options::default()
-        },
+        &Options::default().with_method(method),
     )
 }
 

@@ -38,10 +38,7 @@ fn growth_and_curled_pairs_do_not_get_worse() {
                 let a = input::load(&common::corpus().join(&pair.a))?;
                 let mut b = input::load(&common::corpus().join(&pair.b))?;
                 input::place(&a, &mut b);
-                let options = Options {
-                    method,
-                    ..Options::default()
-                };
+                let options = Options::default().with_method(method);
                 Ok(measure(&Morph::new(&a.region, &b.region, &options)?, 30))
             })();
             let m = match (result, limit["morphs"].as_bool() == Some(true)) {
