@@ -38,14 +38,7 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
     let mut d = String::with_capacity(rings.iter().map(|r| r.len() * 10 + 8).sum());
     let decimals = decimals.min(MAX_DECIMALS);
     let scale = 10f64.powi(decimals as i32);
-    let q = |v: f64| -> i64 {
-        let r = (v * scale).round();
-        if r.is_finite() {
-            r.clamp(-1e15, 1e15) as i64
-        } else {
-            0
-        }
-    };
+    let q = |v: f64| quantize(v, scale);
     for ring in rings {
         let mut prev = (0i64, 0i64);
         for (i, p) in ring.iter().enumerate() {
@@ -68,18 +61,23 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
     d
 }
 
+/// `v` in units of the last written decimal (`scale` = 10^decimals), rounded; 0 for what is
+/// not finite, and clamped to ±10^15.
+fn quantize(v: f64, scale: f64) -> i64 {
+    let r = (v * scale).round();
+    if r.is_finite() {
+        r.clamp(-1e15, 1e15) as i64
+    } else {
+        0
+    }
+}
+
 /// The rings as written with `decimals` decimals (every coordinate rounded as
 /// [`path_data`] rounds it).
 pub fn round_rings(rings: &[Ring], decimals: usize) -> Vec<Ring> {
     let scale = 10f64.powi(decimals.min(MAX_DECIMALS) as i32);
-    let q = |v: f64| {
-        let r = (v * scale).round();
-        if r.is_finite() {
-            r.clamp(-1e15, 1e15) / scale
-        } else {
-            0.0
-        }
-    };
+    // (Integers up to 10^15 are exact in f64.)
+    let q = |v: f64| quantize(v, scale) as f64 / scale;
     rings
         .iter()
         .map(|r| {

@@ -331,7 +331,6 @@ fn find_jump(
     x1: f64,
     tol: f64,
 ) -> Option<(f64, Frame, Frame)> {
-    let apart = |a: &[Vec<Ring>], b: &[Vec<Ring>]| stray(a, a, 0.0, b);
     let (mut lo, mut hi) = (x0, x1);
     let (mut flo, mut fhi) = (at(lo), at(hi));
     for _ in 0..JUMP_STEPS {
@@ -344,6 +343,14 @@ fn find_jump(
         }
     }
     (apart(&flo, &fhi) > tol).then_some((0.5 * (lo + hi), flo, fhi))
+}
+
+/// The largest distance a vertex lies apart in frames `a` and `b`.
+fn apart(a: &[Vec<Ring>], b: &[Vec<Ring>]) -> f64 {
+    let pairs = a.iter().zip(b).flat_map(|(la, lb)| la.iter().zip(lb));
+    pairs
+        .flat_map(|(ra, rb)| ra.iter().zip(rb).map(|(p, q)| p.distance(*q)))
+        .fold(0.0, f64::max)
 }
 
 /// How far the straight line from keyframe `a` to keyframe `b`, a share `s` of the way,

@@ -190,7 +190,16 @@ pub fn measure(
     easing: Easing,
     per_interval: usize,
 ) -> Result<Vec<Measures>, String> {
-    let tracks = read(svg)?;
+    measure_tracks(morphs, &read(svg)?, easing, per_interval)
+}
+
+/// [`measure`] on tracks already [`read`].
+pub fn measure_tracks(
+    morphs: &[&Morph],
+    tracks: &[Track],
+    easing: Easing,
+    per_interval: usize,
+) -> Result<Vec<Measures>, String> {
     if tracks.len() != morphs.len() {
         return Err(format!(
             "{} animated paths for {} morphs",
@@ -201,7 +210,7 @@ pub fn measure(
     use rayon::prelude::*;
     Ok(morphs
         .iter()
-        .zip(&tracks)
+        .zip(tracks)
         .map(|(&morph, track)| {
             let reference = Reference::new(morph);
             let xs = track.instants(per_interval);

@@ -89,8 +89,8 @@ pub fn run_with(a: &Path, b: &Path, tune: impl Fn(&mut smil::Animation)) -> Outc
         tune(&mut anim);
         let svg = smil::animated_svg_layers(&[(&m, (da.fill, db.fill))], view_box, &anim);
         morph_time = start.elapsed().as_secs_f64();
-        let mut ms = played::measure(&[&m], &svg, anim.easing, PER_INTERVAL)?;
         let tracks = played::read(&svg)?;
+        let mut ms = played::measure_tracks(&[&m], &tracks, anim.easing, PER_INTERVAL)?;
         let ts: Vec<f64> = tracks[0]
             .instants(PER_INTERVAL)
             .iter()
