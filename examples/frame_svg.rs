@@ -1,13 +1,19 @@
 //! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey),
 //! within a window: for looking at where in-between outlines meet.
 //!
-//! `cargo run --release --example frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1]`
+//! `cargo run --release --example frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1] [--method M]`
 
 use svgmorph::{input, Morph, Options};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: frame_svg A.svg B.svg T OUT.svg [X0 Y0 X1 Y1]";
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = "usage: frame_svg A.svg B.svg T OUT.svg [X0 Y0 X1 Y1] [--method M]";
+    let mut options = Options::default();
+    if let Some(i) = args.iter().position(|a| a == "--method") {
+        let m = args.get(i + 1).ok_or(usage)?.parse::<svgmorph::Method>()?;
+        options = options.with_method(m);
+        args.drain(i..i + 2);
+    }
     let a = input::load(args.first().ok_or(usage)?.as_ref())?;
     let mut b = input::load(args.get(1).ok_or(usage)?.as_ref())?;
     let t: f64 = args.get(2).ok_or(usage)?.parse()?;
@@ -22,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     } else {
         (vb.x0, vb.y0, vb.x1, vb.y1)
     };
-    let m = Morph::new(&a.region, &b.region, &Options::default())?;
+    let m = Morph::new(&a.region, &b.region, &options)?;
     let w = (x1 - x0).max(y1 - y0) / 800.0;
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{x0} {y0} {} {}\" width=\"1000\" height=\"1000\"><rect x=\"{x0}\" y=\"{y0}\" width=\"{}\" height=\"{}\" fill=\"white\"/>",

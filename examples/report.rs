@@ -4,7 +4,7 @@
 //! `cargo run --release --example report -- [CORPUS_DIR] [--method M] [--paths P] [--all]
 //!  [--write-thresholds FILE]`
 //!
-//! Without `--method` every method is reported (auto, perimeter, projection, midpoint). Without
+//! Without `--method` every method is reported (auto, perimeter, projection, midpoint, depth). Without
 //! `--all` only the pairs whose `needs` is empty are morphed. `--paths` takes boundary, taut or
 //! auto. `--write-thresholds FILE` writes, for every growth and curled pair and every method,
 //! the measures now reached with a small margin: `tests/quality.rs` fails when a later change
@@ -14,11 +14,12 @@ use std::collections::BTreeMap;
 use svgmorph::quality::{measure, Measures};
 use svgmorph::{input, Method, Morph, Options, PathShape};
 
-const METHODS: [(&str, Method); 4] = [
+const METHODS: [(&str, Method); 5] = [
     ("auto", Method::Auto),
     ("perimeter", Method::Perimeter),
     ("projection", Method::Projection),
     ("midpoint", Method::Midpoint),
+    ("depth", Method::Depth),
 ];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -3,7 +3,7 @@
 //! four instants per keyframe interval).
 //!
 //! `cargo run --release --example sweep -- [--pairs N] [--seed S] [--list] [--model] [--keyframes N] [--even]
-//!  [--write-sample FILE]
+//!  [--method M] [--write-sample FILE]
 //!  FOLDER...`
 //!
 //! Each pair draws its two folders at random (pairs within and across folders), then a file of
@@ -36,7 +36,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let list = args.iter().any(|a| a == "--list");
     let even = args.iter().any(|a| a == "--even");
     let keyframes: Option<usize> = value("--keyframes").map(|v| v.parse()).transpose()?;
-    let with_value = ["--pairs", "--seed", "--write-sample", "--keyframes"];
+    let method: svgmorph::Method =
+        value("--method").map_or(Ok(Default::default()), |v| v.parse())?;
+    let options = svgmorph::Options::default().with_method(method);
+    let with_value = [
+        "--pairs",
+        "--seed",
+        "--write-sample",
+        "--keyframes",
+        "--method",
+    ];
     let folders: Vec<Vec<PathBuf>> = args
         .iter()
         .enumerate()
@@ -60,7 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .par_iter()
         .with_max_len(1)
         .map(|(a, b)| {
-            sweep::run_with(a, b, |anim| {
+            sweep::run_with(a, b, &options, |anim| {
                 if let Some(k) = keyframes {
                     anim.keyframes = k;
                 }

@@ -52,7 +52,7 @@ struct Args {
     /// Wall time to morph time: linear, ease-in, ease-out or ease-in-out.
     #[arg(long, default_value = "ease-in-out")]
     easing: Easing,
-    /// Path method: perimeter, midpoint, projection, or auto (per part, by the quality measures).
+    /// Path method: perimeter, midpoint, projection, depth (a front at one depth inside each part), or auto (per part, by the quality measures).
     #[arg(long, default_value = "auto")]
     method: Method,
     /// Print, per part, its size, depth, the method chosen and the scores behind the choice.

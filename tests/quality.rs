@@ -23,7 +23,7 @@ fn growth_and_curled_pairs_do_not_get_worse() {
     );
     let mut failures = Vec::new();
     let mut checked = 0;
-    for method_name in ["auto", "perimeter", "projection", "midpoint"] {
+    for method_name in ["auto", "perimeter", "projection", "midpoint", "depth"] {
         let method: Method = method_name.parse().unwrap();
         let table = &limits[method_name];
         assert!(table.is_object(), "no thresholds for {method_name}");

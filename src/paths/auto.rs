@@ -1,7 +1,8 @@
 //! Choosing a method per part (the paper's conclusion asks for it).
 //!
-//! `auto` builds every candidate for a part — Perimeter with taut and with boundary paths,
-//! Projection in the variant of the paper's side test, and Midpoint — and keeps the one with the
+//! `auto` builds every candidate for a part — Depth (a front at one depth inside the part),
+//! Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
+//! test, and Midpoint — and keeps the one with the
 //! lowest [`score`]: the part's moving stretch (what is drawn of it, its hairline crossings
 //! untangled as the morph's frames are) is sampled at ten instants, and where Perimeter's front
 //! passes v_I, and each crossing counts one, while the largest share of the part's area that
@@ -9,7 +10,7 @@
 //! backwards of its growth count ten times their size. Ties go to the earlier candidate in that
 //! order, so the choice is deterministic.
 
-use super::{midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
+use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
 use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
@@ -53,10 +54,12 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
             PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, &mm)))],
         },
         Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, &mm)))],
+        Method::Depth => vec![Box::new(|| depth::depth(part, same_ring(&mm, part)))],
         Method::Projection => vec![Box::new(|| {
             Some(projection(part, projection::side_test(part)))
         })],
         Method::Auto => vec![
+            Box::new(|| depth::depth(part, same_ring(&mm, part))),
             Box::new(|| perimeter::taut_paths(part, &mm)),
             Box::new(|| Some(perimeter::boundary_paths(part, &mm))),
             Box::new(|| Some(projection(part, projection::side_test(part)))),
@@ -109,6 +112,16 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
         depth,
     };
     (paths, choice)
+}
+
+/// The matching's triangulation where its ring is the part's own (no extra starts).
+fn same_ring<'a>(
+    mm: &'a perimeter::Matching,
+    part: &Part,
+) -> Option<&'a crate::geometry::geodesic::Triangulation> {
+    (mm.ring.len() + 2 == part.c_out.len() + part.c_in.len())
+        .then_some(())
+        .and(mm.tri.as_deref())
 }
 
 /// How much lower a later candidate's score must be to win: closer scores are a tie, and the
@@ -229,6 +242,7 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         // crossings with C_in too would count every vertex that slides along C_in and cuts
         // one of its corners, which at fine spacing is most of them.
         cross += open_crossings_up_to(&ring[..moving], TANGLED + 1);
+
         if cross as f64 >= bound - TIE || cross > TANGLED {
             return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
         }
@@ -290,13 +304,14 @@ mod tests {
 
     #[test]
     fn a_perfect_score_leaves_the_later_candidates_untried() {
-        // The lobe is simple: taut paths score 0, and nothing after them can win.
+        // The lobe is simple: depth paths score 0, and nothing after them can win.
         let part = lobe(100);
         let split = crate::distance::split_by_count(&part);
         let (paths, choice) = build(&part, split, Method::Auto, PathShape::Auto);
         assert_eq!(choice.scores.len(), 1, "{:?}", choice.scores);
         assert!(choice.scores[0].1 <= TIE, "{:?}", choice.scores);
-        assert_eq!(choice.untried, 3);
+        assert_eq!(choice.untried, 4);
+        assert_eq!(paths.used, Used::Depth);
         assert_eq!(paths.used, choice.scores[0].0);
     }
 

@@ -6,6 +6,7 @@
 //! part u = 1 − t (growing is absorbing played backwards).
 
 pub mod auto;
+pub mod depth;
 pub mod island;
 pub mod midpoint;
 pub mod perimeter;
@@ -29,6 +30,9 @@ pub enum Method {
     Midpoint,
     /// By orthogonal projection onto the base line (best for convex parts).
     Projection,
+    /// As the level sets of depth inside the part: the front at every instant is the set of
+    /// points equally far (inside the part) from the core (see [`depth`]).
+    Depth,
     /// Per part, the method that scores best on the quality measures.
     #[default]
     Auto,
@@ -41,9 +45,10 @@ impl std::str::FromStr for Method {
             "perimeter" => Ok(Method::Perimeter),
             "midpoint" => Ok(Method::Midpoint),
             "projection" => Ok(Method::Projection),
+            "depth" => Ok(Method::Depth),
             "auto" => Ok(Method::Auto),
             _ => Err(format!(
-                "unknown method '{s}' (perimeter, midpoint, projection, auto)"
+                "unknown method '{s}' (perimeter, midpoint, projection, depth, auto)"
             )),
         }
     }
@@ -58,6 +63,8 @@ pub enum Used {
     Midpoint,
     /// Projection growing in this variant.
     Projection(projection::Variant),
+    /// Depth growing.
+    Depth,
 }
 
 impl std::fmt::Display for Used {
@@ -66,6 +73,7 @@ impl std::fmt::Display for Used {
             Used::Perimeter(PathShape::Boundary) => write!(f, "perimeter (along the boundary)"),
             Used::Perimeter(_) => write!(f, "perimeter (taut)"),
             Used::Midpoint => write!(f, "midpoint"),
+            Used::Depth => write!(f, "depth"),
             Used::Projection(projection::Variant::Direct) => write!(f, "projection (direct)"),
             Used::Projection(projection::Variant::ThroughBase) => {
                 write!(f, "projection (through the base line)")

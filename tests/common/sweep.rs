@@ -65,11 +65,16 @@ pub struct Outcome {
 /// Morphs `a` into `b` with the command line's defaults, writes the animation as the command
 /// line does, and measures what a player plays of it.
 pub fn run(a: &Path, b: &Path) -> Outcome {
-    run_with(a, b, |_| {})
+    run_with(a, b, &Options::default(), |_| {})
 }
 
-/// [`run`] with the animation's settings changed by `tune` first.
-pub fn run_with(a: &Path, b: &Path, tune: impl Fn(&mut smil::Animation)) -> Outcome {
+/// [`run`] with these morph options, and the animation's settings changed by `tune` first.
+pub fn run_with(
+    a: &Path,
+    b: &Path,
+    options: &Options,
+    tune: impl Fn(&mut smil::Animation),
+) -> Outcome {
     let start = Instant::now();
     let mut overlapping = false;
     let mut morph_time = 0.0;
@@ -83,8 +88,7 @@ pub fn run_with(a: &Path, b: &Path, tune: impl Fn(&mut smil::Animation)) -> Outc
             &db.region,
             i_overlay::core::overlay_rule::OverlayRule::Intersect,
         ) > 0.0;
-        let m =
-            Morph::new(&da.region, &db.region, &Options::default()).map_err(|e| e.to_string())?;
+        let m = Morph::new(&da.region, &db.region, options).map_err(|e| e.to_string())?;
         let mut anim = smil::Animation::default_for(view_box);
         tune(&mut anim);
         let svg = smil::animated_svg_layers(&[(&m, (da.fill, db.fill))], view_box, &anim);

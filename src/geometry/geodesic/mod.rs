@@ -10,6 +10,7 @@ use super::Point;
 use std::collections::{BinaryHeap, VecDeque};
 
 mod delaunay;
+mod descent;
 mod fast_marching;
 mod funnel;
 #[cfg(test)]

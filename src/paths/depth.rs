@@ -1,0 +1,240 @@
+//! Depth growing: a part grows (or sinks) with a front at one depth inside it.
+//!
+//! Depth is the distance inside the part from C_in. Every moving vertex travels the shortest
+//! path inside the part from its place on C_out to its foot on C_in, the point of C_in nearest
+//! to it (in a straight line, or round a corner: of the straight-line nearest point and the end
+//! of the steepest descent of depth, [`Triangulation::descent`], whichever the shortest path
+//! reaches sooner). At progress u the front is at depth (1 − u)·D, D the longest of the paths:
+//! a vertex waits on C_out until the front reaches it, then keeps level with it, and so the
+//! vertices lie on the level set of depth, the front an idealised growth from the core would
+//! have. Feet are kept in order along C_in, and every C_in vertex no foot lands on gets a vertex
+//! of its own, starting on the C_out edge between the vertices whose feet surround it, so the
+//! part traces C_out at u = 0 and lies flat on C_in at u = 1.
+
+use super::{Motion, PartPaths, Used, VertexPath};
+use crate::chains::Part;
+use crate::distance::part_ring;
+use crate::geometry::geodesic::Triangulation;
+use crate::geometry::polygon::{chain_length, nearest_on_segment};
+use crate::geometry::Point;
+
+/// Share of the deepest depth within which a descent counts as having reached C_in.
+const REACHED: f64 = 1e-6;
+
+/// Feet within this much (in C_in vertex steps) of a C_in vertex land on it.
+const ON_VERTEX: f64 = 1e-9;
+
+/// The part's paths by depth growing; `None` when it cannot be triangulated or a vertex has no
+/// path inside it.
+pub fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
+    let ring = part_ring(part);
+    let m = part.c_out.len().checked_sub(2)?;
+    let n = part.c_in.len().checked_sub(1)?;
+    let i1 = m + 1;
+    let own;
+    let tri = match tri {
+        Some(t) => t,
+        None => {
+            own = Triangulation::new(&ring)?;
+            &own
+        }
+    };
+    let mut sources: Vec<usize> = (i1..ring.len()).collect();
+    sources.push(0);
+    let d = tri.distances_from(&sources);
+    let top = d[1..=m].iter().copied().fold(0.0f64, f64::max);
+    if !(top > 0.0 && top.is_finite()) {
+        return None;
+    }
+    // Each C_out vertex's foot, as a position along C_in (vertex j at j), kept in order.
+    let mut feet = Vec::with_capacity(m);
+    let mut last = 0.0f64;
+    for (k, &p) in ring.iter().enumerate().take(m + 1).skip(1) {
+        let near = nearest_on_chain(p, &part.c_in);
+        let descent = tri.descent(&d, k, 1e-9 * top);
+        let down = descent[descent.len() - 1];
+        let mut best: Option<(f64, f64)> = None;
+        for at in [
+            Some(near.1),
+            (down.1 <= REACHED * top).then(|| nearest_on_chain(down.0, &part.c_in).1),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            let Some(path) = tri.shortest_path_between(p, point_at(&part.c_in, at)) else {
+                continue;
+            };
+            let len = chain_length(&path);
+            if best.is_none_or(|b| len < b.0) {
+                best = Some((len, at));
+            }
+        }
+        let at = best?.1.max(last);
+        feet.push(at);
+        last = at;
+    }
+    // The moving vertices: (start, foot, C_out vertex before it, share of the way to the next),
+    // C_out vertices and one more for each C_in vertex no foot lands on, spread along the C_out
+    // edge before the next foot.
+    let mut moving: Vec<(Point, f64, usize, f64)> = Vec::with_capacity(m + n);
+    let mut prev = 0.0;
+    for k in 1..=m + 1 {
+        let at = if k <= m { feet[k - 1] } else { n as f64 };
+        let first = (prev + ON_VERTEX).floor() as usize + 1;
+        let skipped: Vec<usize> = (first..n)
+            .take_while(|&j| (j as f64) < at - ON_VERTEX)
+            .collect();
+        let (from, to) = (part.c_out[k - 1], part.c_out[k]);
+        for (i, &j) in skipped.iter().enumerate() {
+            let s = (i + 1) as f64 / (skipped.len() + 1) as f64;
+            moving.push((from.lerp(to, s), j as f64, k - 1, s));
+        }
+        if k <= m {
+            moving.push((part.c_out[k], at, k, 0.0));
+        }
+        prev = at;
+    }
+    let mut walks = Vec::with_capacity(moving.len());
+    // The depth of each C_out vertex: the length of its shortest path (0 at v_I0 and v_I1).
+    let mut depth_of = vec![0.0; m + 2];
+    for &(start, at, k, s) in &moving {
+        let mut path = tri.shortest_path_between(start, point_at(&part.c_in, at))?;
+        if path.len() == 1 {
+            path.push(path[0]);
+        }
+        let len = chain_length(&path);
+        if s == 0.0 {
+            depth_of[k] = len;
+        }
+        walks.push((len, path));
+    }
+    let deepest = depth_of.iter().copied().fold(0.0f64, f64::max);
+    if !(deepest > 0.0 && deepest.is_finite()) {
+        return None;
+    }
+    // Depth falls at the front's speed along a shortest path: a vertex waits until the front,
+    // at depth (1 − u)·deepest, reaches it, then keeps level with it. A vertex of its own for a
+    // C_in vertex leaves with its neighbours on C_out (at the depth between theirs) and arrives
+    // with them.
+    let paths = walks
+        .into_iter()
+        .zip(&moving)
+        .map(|((_, points), &(_, _, k, s))| {
+            let start = if s == 0.0 {
+                depth_of[k]
+            } else {
+                depth_of[k] + s * (depth_of[k + 1] - depth_of[k])
+            };
+            VertexPath::new(
+                points,
+                &[(0.0, 0.0), (1.0 - start / deepest, 0.0), (1.0, 1.0)],
+            )
+        })
+        .collect::<Vec<_>>();
+    Some(PartPaths {
+        kind: part.kind,
+        v0: ring[0],
+        v1: ring[i1],
+        k0: paths.len() / 2,
+        motion: Motion::Each(paths),
+        used: Used::Depth,
+        inside: None,
+    })
+}
+
+/// The point of a chain nearest to `p`, and where it is along the chain (vertex j at j).
+fn nearest_on_chain(p: Point, chain: &[Point]) -> (Point, f64) {
+    let mut best = (f64::INFINITY, chain[0], 0.0);
+    for (j, w) in chain.windows(2).enumerate() {
+        let q = nearest_on_segment(p, w[0], w[1]);
+        let dd = p.distance_squared(q);
+        if dd < best.0 {
+            let l = w[0].distance(w[1]);
+            let f = if l > 0.0 { w[0].distance(q) / l } else { 0.0 };
+            best = (dd, q, j as f64 + f);
+        }
+    }
+    (best.1, best.2)
+}
+
+/// The point at position `at` along a chain (vertex j at j).
+fn point_at(chain: &[Point], at: f64) -> Point {
+    let j = (at.floor() as usize).min(chain.len() - 1);
+    let f = at - j as f64;
+    if j + 1 >= chain.len() || f <= ON_VERTEX {
+        chain[j]
+    } else if f >= 1.0 - ON_VERTEX {
+        chain[j + 1]
+    } else {
+        chain[j].lerp(chain[j + 1], f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chains::PartKind;
+
+    /// A bump 10 wide and 4 high grown on the x axis: C_in along the axis, C_out up, across
+    /// and down, vertices 0.5 apart.
+    fn bump() -> Part {
+        let c_in: Vec<Point> = (0..=20).map(|i| Point::new(0.5 * i as f64, 0.0)).collect();
+        let mut c_out = Vec::new();
+        for i in 0..8 {
+            c_out.push(Point::new(0.0, 0.5 * i as f64));
+        }
+        for i in 0..20 {
+            c_out.push(Point::new(0.5 * i as f64, 4.0));
+        }
+        for i in 0..=8 {
+            c_out.push(Point::new(10.0, 4.0 - 0.5 * i as f64));
+        }
+        Part {
+            kind: PartKind::Grown,
+            c_out,
+            c_in,
+        }
+    }
+
+    #[test]
+    fn a_bump_grows_as_a_rising_level() {
+        let part = bump();
+        let paths = depth(&part, None).expect("depth paths");
+        for t in [0.25, 0.5, 0.75] {
+            let section = paths.section_at(t);
+            // The front is at height 4t: every vertex at most that high, those of the top at it.
+            for p in &section {
+                assert!(p.y <= 4.0 * t + 1e-9, "t {t}: {p:?}");
+            }
+            let top = section
+                .iter()
+                .filter(|p| (p.y - 4.0 * t).abs() < 1e-6)
+                .count();
+            assert!(top >= 20, "t {t}: {section:?}");
+        }
+    }
+
+    #[test]
+    fn the_ends_trace_c_out_and_lie_flat_on_c_in() {
+        // A slanted C_in under the bump: nearest feet skip C_in vertices, which get vertices
+        // of their own.
+        let mut part = bump();
+        for (i, p) in part.c_in.iter_mut().enumerate() {
+            p.y = -0.3 * (i as f64 - 10.0).abs();
+        }
+        let first = part.c_out[0];
+        part.c_out[0] = part.c_in[0];
+        assert_eq!(first.x, part.c_in[0].x);
+        let last = part.c_out.len() - 1;
+        part.c_out[last] = part.c_in[part.c_in.len() - 1];
+        let paths = depth(&part, None).expect("depth paths");
+        let area = |t: f64, chain: &[Point]| {
+            let mut ring = chain.to_vec();
+            ring.extend(paths.section_at(t).iter().rev().skip(1));
+            crate::geometry::polygon::signed_area(&ring).abs()
+        };
+        assert!(area(1.0, &part.c_out) < 1e-9, "{}", area(1.0, &part.c_out));
+        assert!(area(0.0, &part.c_in) < 1e-9, "{}", area(0.0, &part.c_in));
+        assert!(paths.moving() > part.c_out.len() - 2);
+    }
+}
