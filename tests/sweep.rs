@@ -4,9 +4,10 @@
 //! defaults and measured as a player plays the written animation.
 //!
 //! The limits are of two kinds: targets the morph meets (end error, outside A ∪ B, fold area,
-//! every pair that overlaps morphs or fails with a message), and guards at today's level with a
-//! small margin for those it does not meet yet (proper crossings, core coverage, growth
-//! steps back, perimeter excess), so that a change that makes what is played worse fails.
+//! core coverage at least 0.99 in 99 % of pairs and 0.97 in all, every pair that overlaps
+//! morphs or fails with a message), and guards at today's level with a small margin for those
+//! it does not meet yet (proper crossings, growth steps back, perimeter excess), so that a
+//! change that makes what is played worse fails.
 
 mod common;
 
@@ -72,28 +73,28 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     check(worst_outside <= 0.01, format!("outside {worst_outside}"));
     let folded = count(&|m| m.max_fold > 0.001);
     check(
-        folded <= 2,
+        folded == 0,
         format!("{folded} pairs with fold area over 0.1 %"),
-    );
-    // Guards at today's level.
-    let crossing = count(&|m| m.proper_crossing_frames > 0);
-    check(
-        share(crossing) <= 0.40,
-        format!("{crossing} pairs with a proper crossing"),
     );
     let bare = count(&|m| m.min_core_coverage < 0.99);
     check(
-        share(bare) <= 0.28,
+        share(bare) <= 0.01,
         format!("{bare} pairs with core coverage under 0.99"),
     );
     let worst_core = morphed
         .iter()
         .map(|m| m.min_core_coverage)
         .fold(1.0, f64::min);
-    check(worst_core >= 0.65, format!("core coverage {worst_core}"));
+    check(worst_core >= 0.97, format!("core coverage {worst_core}"));
+    // Guards at today's level.
+    let crossing = count(&|m| m.proper_crossing_frames > 0);
+    check(
+        share(crossing) <= 0.08,
+        format!("{crossing} pairs with a proper crossing"),
+    );
     let back = count(&|m| m.max_regression > 0.001);
     check(
-        share(back) <= 0.15,
+        share(back) <= 0.03,
         format!("{back} pairs with a growth step back over 0.1 %"),
     );
     let mut excess: Vec<f64> = morphed.iter().map(|m| m.max_perimeter_excess).collect();
