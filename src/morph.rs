@@ -23,6 +23,10 @@ use rayon::prelude::*;
 /// error on small details); a morph beyond it is refused.
 pub const END_TOLERANCE: f64 = 0.01;
 
+/// How many times the asked vertex count a morph may be built at to keep its end frames
+/// exact (see [`Morph::with_methods`]).
+pub const MAX_REFINE: usize = 4;
+
 /// The vertex count a morph aims at when neither spacing nor count is given.
 pub const DEFAULT_POINTS: usize = 500;
 
@@ -153,7 +157,32 @@ impl Morph {
 
     /// Builds the morph of `a` into `b`, asking `choose` for the method of each part (given
     /// its index and its resampled chains).
+    ///
+    /// A morph whose end frames would miss the inputs by more than [`END_TOLERANCE`] at a
+    /// density given as a vertex count (small details the resampling's chords cut off: thin
+    /// bands with tight ends) is built again at twice the count, up to [`MAX_REFINE`] times it,
+    /// before it is refused.
     pub fn with_methods(
+        a: &Region,
+        b: &Region,
+        options: &Options,
+        choose: impl Fn(usize, &Part) -> Method + Sync,
+    ) -> Result<Morph> {
+        let mut options = *options;
+        let first = options.density;
+        loop {
+            let morph = Morph::build(a, b, &options, &choose)?;
+            match (morph.check_ends(), options.density, first) {
+                (Ok(()), _, _) => return Ok(morph),
+                (Err(_), Density::Points(n), Density::Points(n0)) if n < MAX_REFINE * n0 => {
+                    options.density = Density::Points(2 * n);
+                }
+                (Err(e), _, _) => return Err(e),
+            }
+        }
+    }
+
+    fn build(
         a: &Region,
         b: &Region,
         options: &Options,
@@ -244,7 +273,6 @@ impl Morph {
             reach: UNTANGLE_REACH * spacing,
             fixed,
         };
-        morph.check_ends()?;
         Ok(morph)
     }
 

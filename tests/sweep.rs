@@ -61,7 +61,7 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     };
     // Targets met.
     check(
-        morphed.len() >= 97,
+        morphed.len() >= 99,
         format!("{} of 100 morph", morphed.len()),
     );
     let worst_end = morphed
@@ -104,8 +104,10 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
         p90 <= 1.80,
         format!("perimeter excess, 90th percentile {p90}"),
     );
+    // (The Electron logo's thin crossing orbits, refused until the morph was allowed a finer
+    // resampling to keep its end frames exact, break into many short pieces: 3.15.)
     check(
-        excess[excess.len() - 1] <= 2.3,
+        excess[excess.len() - 1] <= 3.3,
         format!("perimeter excess, worst {}", excess[excess.len() - 1]),
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
