@@ -15,13 +15,22 @@ struct Args {
     from: PathBuf,
     /// Destination SVG (t = 1); "-" reads standard input.
     to: PathBuf,
-    /// Write the animated SVG here ("-" for standard output).
+    /// Write the animation here ("-" for standard output): animated SVG (.svg), animated GIF
+    /// (.gif) or animated PNG (.png, APNG), by the extension unless --format says.
     #[arg(short, long, value_name = "FILE")]
     output: Option<PathBuf>,
+    /// The format of -o, whatever its extension: svg, gif or png.
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
+    format: Option<Format>,
+    /// Drawn behind GIF and PNG frames: none, white, black, #rgb or #rrggbb [default: white
+    /// for GIF, which has no partial transparency; none for PNG].
+    #[arg(long, value_name = "COLOUR", value_parser = parse_background)]
+    background: Option<Background>,
     /// Write PNG frames (frame-0000.png, …) into this folder.
     #[arg(long, value_name = "DIR")]
     frames: Option<PathBuf>,
-    /// Frame size in pixels, WIDTHxHEIGHT (the drawing is fitted and centred).
+    /// Frame size in pixels of --frames, GIF and PNG, WIDTHxHEIGHT (the drawing is fitted and
+    /// centred).
     #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = parse_size)]
     size: (u32, u32),
     /// Vertex spacing in user units (overrides --points).
@@ -95,6 +104,34 @@ struct Args {
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+/// What -o writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    /// Animated SVG with SMIL keyframes.
+    Svg,
+    /// Animated GIF.
+    Gif,
+    /// Animated PNG (APNG).
+    Png,
+}
+
+/// A --background: a colour, or none.
+#[derive(Clone, Copy, Debug)]
+struct Background(Option<resvg::tiny_skia::Color>);
+
+fn parse_background(s: &str) -> Result<Background, String> {
+    svgmorph::output::raster::parse_color(s).map(Background)
+}
+
+fn parse_format(s: &str) -> Result<Format, String> {
+    match s.to_ascii_lowercase().as_str() {
+        "svg" => Ok(Format::Svg),
+        "gif" => Ok(Format::Gif),
+        "png" | "apng" => Ok(Format::Png),
+        _ => Err(format!("unknown format '{s}' (svg, gif, png)")),
+    }
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -225,18 +262,44 @@ fn run(args: &Args) -> Result<(), Error> {
             easing: args.easing,
             decimals,
         };
-        let svg = smil::animated_svg_layers(&layers, view_box, &anim);
+        let format = output_format(args);
+        let bytes = match format {
+            Format::Svg => {
+                let mut svg = smil::animated_svg_layers(&layers, view_box, &anim).into_bytes();
+                if out.as_os_str() == "-" {
+                    svg.push(b'\n');
+                }
+                svg
+            }
+            Format::Gif | Format::Png => {
+                spinner.set_message("rendering");
+                let raster = output::raster::Raster {
+                    frames: args.keyframes as usize,
+                    duration: args.duration,
+                    repeat,
+                    easing: args.easing,
+                    size: args.size,
+                    background: args.background.map_or(
+                        (format == Format::Gif).then_some(resvg::tiny_skia::Color::WHITE),
+                        |b| b.0,
+                    ),
+                };
+                if format == Format::Gif {
+                    output::raster::gif(&layers, view_box, &raster)?
+                } else {
+                    output::raster::apng(&layers, view_box, &raster)?
+                }
+            }
+        };
         if out.as_os_str() == "-" {
             use std::io::Write;
             let mut so = std::io::stdout().lock();
-            so.write_all(svg.as_bytes())
-                .and_then(|_| so.write_all(b"\n"))
-                .map_err(|source| Error::Io {
-                    path: "standard output".into(),
-                    source,
-                })?;
+            so.write_all(&bytes).map_err(|source| Error::Io {
+                path: "standard output".into(),
+                source,
+            })?;
         } else {
-            output::write_atomic(out, svg.as_bytes())?;
+            output::write_atomic(out, &bytes)?;
         }
     }
     spinner.finish_and_clear();
@@ -291,8 +354,30 @@ fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
     }
 }
 
-/// The output extensions svgmorph writes.
-const WRITTEN_EXTENSIONS: [&str; 1] = ["svg"];
+/// The output extensions svgmorph writes, and their formats.
+const WRITTEN_EXTENSIONS: [(&str, Format); 4] = [
+    ("svg", Format::Svg),
+    ("gif", Format::Gif),
+    ("png", Format::Png),
+    ("apng", Format::Png),
+];
+
+/// The format -o is written in: --format, else its extension, else SVG (standard output and
+/// devices).
+fn output_format(args: &Args) -> Format {
+    if let Some(f) = args.format {
+        return f;
+    }
+    let ext = args
+        .output
+        .as_ref()
+        .and_then(|o| o.extension())
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    WRITTEN_EXTENSIONS
+        .iter()
+        .find(|(e, _)| Some(*e) == ext.as_deref())
+        .map_or(Format::Svg, |&(_, f)| f)
+}
 
 /// Refuses outputs that would overwrite an input, or that name a format svgmorph does not write,
 /// and two inputs both read from standard input.
@@ -323,10 +408,13 @@ fn check_paths(args: &Args) -> Result<(), Error> {
     let ext = out
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    if args.format.is_some() {
+        return Ok(());
+    }
     match ext {
-        Some(e) if WRITTEN_EXTENSIONS.contains(&e.as_str()) => Ok(()),
+        Some(e) if WRITTEN_EXTENSIONS.iter().any(|(w, _)| *w == e) => Ok(()),
         other => Err(Error::Usage(format!(
-            "-o {}: svgmorph writes animated SVG (.svg), not {}",
+            "-o {}: svgmorph writes animated SVG (.svg), GIF (.gif) and PNG (.png), not {} (or say which with --format)",
             out.display(),
             other.map_or("files without an extension".to_string(), |e| format!(
                 ".{e} files"

@@ -606,7 +606,7 @@ fn an_output_naming_an_input_is_refused_and_the_input_kept() {
 #[test]
 fn an_output_format_not_written_is_refused() {
     let dir = scratch("extension");
-    for name in ["anim.gif", "anim.json", "anim"] {
+    for name in ["anim.webp", "anim.json", "anim"] {
         let out = dir.join(name);
         let o = svgmorph(&[
             &data("square-24.svg"),
@@ -715,4 +715,119 @@ fn a_dash_reads_standard_input_and_the_same_file_twice_is_told() {
         "{}",
         stderr(&o)
     );
+}
+
+/// Runs svgmorph from the square to the disc into `name` in a scratch folder, with `extra`
+/// arguments, and returns the bytes written.
+fn animation_bytes(name: &str, extra: &[&str]) -> Vec<u8> {
+    let dir = scratch(&format!("raster-{name}"));
+    let out = dir.join(name);
+    let (a, b) = (data("square-24.svg"), data("disc.svg"));
+    let mut args = vec![a.as_str(), b.as_str(), "-o", out.to_str().unwrap(), "-q"];
+    args.extend_from_slice(extra);
+    succeeds(&args);
+    std::fs::read(&out).unwrap()
+}
+
+#[test]
+fn a_gif_has_one_image_a_keyframe_and_the_duration() {
+    let bytes = animation_bytes(
+        "anim.gif",
+        &[
+            "--keyframes",
+            "12",
+            "--duration",
+            "1.5",
+            "--size",
+            "40x30",
+            "--repeat",
+            "indefinite",
+        ],
+    );
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options.read_info(bytes.as_slice()).expect("a GIF");
+    assert_eq!((decoder.width(), decoder.height()), (40, 30));
+    assert_eq!(decoder.repeat(), gif::Repeat::Infinite);
+    let mut delays = Vec::new();
+    let mut first: Option<Vec<u8>> = None;
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        delays.push(frame.delay);
+        first.get_or_insert_with(|| frame.buffer.to_vec());
+    }
+    assert_eq!(delays.len(), 12);
+    assert_eq!(delays.iter().map(|&d| u32::from(d)).sum::<u32>(), 150);
+    // The square at the start: dark in the middle, the white background in a corner.
+    let first = first.unwrap();
+    let px = |x: usize, y: usize| &first[(y * 40 + x) * 4..(y * 40 + x) * 4 + 4];
+    assert!(px(20, 15)[0] < 64, "{:?}", px(20, 15));
+    assert_eq!(px(0, 0), [255, 255, 255, 255]);
+}
+
+#[test]
+fn an_apng_keeps_transparency_and_plays_as_often_as_asked() {
+    let bytes = animation_bytes(
+        "anim.png",
+        &[
+            "--keyframes",
+            "8",
+            "--duration",
+            "2",
+            "--repeat",
+            "3",
+            "--size",
+            "32x32",
+        ],
+    );
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let mut reader = decoder.read_info().expect("a PNG");
+    let actl = reader.info().animation_control.expect("animated");
+    assert_eq!((actl.num_frames, actl.num_plays), (8, 3));
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let mut seconds = 0.0;
+    for i in 0..8 {
+        let frame = reader.next_frame(&mut buf).expect("a frame");
+        assert_eq!((frame.width, frame.height), (32, 32));
+        let fctl = reader.info().frame_control.expect("frame control");
+        seconds += f64::from(fctl.delay_num) / f64::from(fctl.delay_den);
+        if i == 0 {
+            // Transparent outside the shape, opaque in its middle.
+            assert_eq!(buf[3], 0, "corner alpha");
+            assert_eq!(buf[(16 * 32 + 16) * 4 + 3], 255, "centre alpha");
+        }
+    }
+    assert!((seconds - 2.0).abs() < 0.01, "{seconds} s");
+}
+
+#[test]
+fn format_overrides_the_extension_and_a_background_is_drawn() {
+    let bytes = animation_bytes(
+        "anim.bin",
+        &[
+            "--format",
+            "png",
+            "--background",
+            "#ff0000",
+            "--keyframes",
+            "2",
+            "--size",
+            "16x16",
+        ],
+    );
+    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .expect("a PNG");
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    reader.next_frame(&mut buf).unwrap();
+    assert_eq!(&buf[..4], [255, 0, 0, 255], "a red corner");
+    let o = svgmorph(&[
+        &data("square-24.svg"),
+        &data("disc.svg"),
+        "-o",
+        "x.gif",
+        "--background",
+        "reddish",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("unknown colour"), "{}", stderr(&o));
 }

@@ -1,6 +1,7 @@
 //! Output (paper step 8): animated SVG and PNG frames, written atomically.
 
 pub mod frames;
+pub mod raster;
 pub mod smil;
 
 use crate::error::{Error, Result};
