@@ -16,10 +16,11 @@ struct Args {
     /// Destination SVG (t = 1); "-" reads standard input.
     to: PathBuf,
     /// Write the animation here ("-" for standard output): animated SVG (.svg), animated GIF
-    /// (.gif) or animated PNG (.png, APNG), by the extension unless --format says.
+    /// (.gif), animated PNG (.png, APNG), an HTML preview page (.html) or CSS keyframes (.css),
+    /// by the extension unless --format says.
     #[arg(short, long, value_name = "FILE")]
     output: Option<PathBuf>,
-    /// The format of -o, whatever its extension: svg, gif or png.
+    /// The format of -o, whatever its extension: svg, gif, png, html or css.
     #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
     format: Option<Format>,
     /// Drawn behind GIF and PNG frames: none, white, black, #rgb or #rrggbb [default: white
@@ -115,6 +116,10 @@ enum Format {
     Gif,
     /// Animated PNG (APNG).
     Png,
+    /// A self-contained HTML preview page.
+    Html,
+    /// CSS keyframes with a class per shape.
+    Css,
 }
 
 /// A --background: a colour, or none.
@@ -130,7 +135,9 @@ fn parse_format(s: &str) -> Result<Format, String> {
         "svg" => Ok(Format::Svg),
         "gif" => Ok(Format::Gif),
         "png" | "apng" => Ok(Format::Png),
-        _ => Err(format!("unknown format '{s}' (svg, gif, png)")),
+        "html" => Ok(Format::Html),
+        "css" => Ok(Format::Css),
+        _ => Err(format!("unknown format '{s}' (svg, gif, png, html, css)")),
     }
 }
 
@@ -271,6 +278,26 @@ fn run(args: &Args) -> Result<(), Error> {
                 }
                 svg
             }
+            Format::Css => {
+                let (css, _) = output::css::stylesheet(&layers, view_box, &anim, "svgmorph");
+                css.into_bytes()
+            }
+            Format::Html => {
+                // An input read from standard input is shown as the morph's end frame.
+                let text = |p: &std::path::Path, t: f64| {
+                    std::fs::read_to_string(p)
+                        .unwrap_or_else(|_| smil::static_svg_layers(&layers, view_box, t, 4))
+                };
+                let (ta, tb) = (text(&args.from, 0.0), text(&args.to, 1.0));
+                let name = |p: &std::path::Path| {
+                    p.file_name().map_or("standard input".into(), |n| {
+                        n.to_string_lossy().into_owned()
+                    })
+                };
+                let (na, nb) = (name(&args.from), name(&args.to));
+                output::html::preview(&layers, view_box, &anim, [(&na, &ta), (&nb, &tb)])
+                    .into_bytes()
+            }
             Format::Gif | Format::Png => {
                 spinner.set_message("rendering");
                 let raster = output::raster::Raster {
@@ -355,11 +382,14 @@ fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
 }
 
 /// The output extensions svgmorph writes, and their formats.
-const WRITTEN_EXTENSIONS: [(&str, Format); 4] = [
+const WRITTEN_EXTENSIONS: [(&str, Format); 7] = [
     ("svg", Format::Svg),
     ("gif", Format::Gif),
     ("png", Format::Png),
     ("apng", Format::Png),
+    ("html", Format::Html),
+    ("htm", Format::Html),
+    ("css", Format::Css),
 ];
 
 /// The format -o is written in: --format, else its extension, else SVG (standard output and
@@ -414,7 +444,7 @@ fn check_paths(args: &Args) -> Result<(), Error> {
     match ext {
         Some(e) if WRITTEN_EXTENSIONS.iter().any(|(w, _)| *w == e) => Ok(()),
         other => Err(Error::Usage(format!(
-            "-o {}: svgmorph writes animated SVG (.svg), GIF (.gif) and PNG (.png), not {} (or say which with --format)",
+            "-o {}: svgmorph writes animated SVG (.svg), GIF (.gif), PNG (.png), an HTML preview (.html) and CSS (.css), not {} (or say which with --format)",
             out.display(),
             other.map_or("files without an extension".to_string(), |e| format!(
                 ".{e} files"

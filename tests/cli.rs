@@ -831,3 +831,46 @@ fn format_overrides_the_extension_and_a_background_is_drawn() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("unknown colour"), "{}", stderr(&o));
 }
+
+/// The number of keyframes of the first animation of a SMIL file.
+fn smil_keyframes(svg: &str) -> usize {
+    let at = svg.find("keyTimes=\"").expect("keyTimes") + "keyTimes=\"".len();
+    let end = at + svg[at..].find('"').unwrap();
+    svg[at..end].split(';').count()
+}
+
+#[test]
+fn css_and_html_carry_the_smil_keyframes() {
+    let svg = String::from_utf8(animation_bytes("anim.svg", &["--keyframes", "20"])).unwrap();
+    let css = String::from_utf8(animation_bytes("anim.css", &["--keyframes", "20"])).unwrap();
+    let html = String::from_utf8(animation_bytes("anim.html", &["--keyframes", "20"])).unwrap();
+    let n = smil_keyframes(&svg);
+    assert!((2..=20).contains(&n), "{n}");
+    // One keyframe rule a SMIL keyframe, offsets increasing from 0 % to 100 %.
+    let offsets: Vec<f64> = css
+        .lines()
+        .filter_map(|l| l.trim().split_once("% {"))
+        .map(|(at, _)| at.parse().unwrap())
+        .collect();
+    assert_eq!(offsets.len(), n, "{css}");
+    assert_eq!((offsets[0], offsets[n - 1]), (0.0, 100.0));
+    assert!(offsets.windows(2).all(|w| w[1] > w[0]), "{offsets:?}");
+    assert!(
+        css.contains(".svgmorph-0 {") && css.contains("animation: svgmorph-0 2s linear 1 forwards")
+    );
+    // The page holds the same keyframes, a slider, play, loop, and both inputs, and fetches
+    // nothing.
+    assert!(html.contains(&css[..css.find('}').unwrap()]), "keyframes");
+    for needed in [
+        "type=\"range\"",
+        "id=\"play\"",
+        "id=\"loop\"",
+        "keyframe 1 of",
+    ] {
+        assert!(html.contains(needed), "{needed}");
+    }
+    assert_eq!(html.matches("src=\"data:image/svg+xml,").count(), 2);
+    for remote in ["src=\"http", "href=\"http", "<link", "@import", "url(http"] {
+        assert!(!html.contains(remote), "{remote}");
+    }
+}

@@ -1,6 +1,8 @@
 //! Output (paper step 8): animated SVG and PNG frames, written atomically.
 
+pub mod css;
 pub mod frames;
+pub mod html;
 pub mod raster;
 pub mod smil;
 
