@@ -1,5 +1,7 @@
 //! The `svgmorph` command line.
 
+mod batch;
+
 use clap::Parser;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -9,7 +11,13 @@ use svgmorph::{input, Density, Easing, Error, Method, Morph, Options, PathShape}
 /// Morph one SVG shape into another the way things grow: the overlap is the core, the source's
 /// other parts are absorbed into it and the destination's grow out of it.
 #[derive(Parser, Debug)]
-#[command(name = "svgmorph", version, about, long_about = None)]
+#[command(
+    name = "svgmorph",
+    version,
+    about,
+    long_about = None,
+    after_help = "Batch: svgmorph batch LIST runs one job a line (FROM TO OUTPUT [options], # comments) on every core."
+)]
 struct Args {
     /// Source SVG (t = 0); "-" reads standard input.
     from: PathBuf,
@@ -175,6 +183,15 @@ fn parse_shape(s: &str) -> Result<PathShape, String> {
 }
 
 fn main() -> ExitCode {
+    // `svgmorph batch LIST` (a file named batch is `./batch`).
+    let argv: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    if argv.get(1).is_some_and(|a| a == "batch") {
+        if argv.len() != 3 {
+            eprintln!("svgmorph: usage: svgmorph batch LIST (a file named batch is ./batch)");
+            return ExitCode::from(2);
+        }
+        return batch::batch(std::path::Path::new(&argv[2]));
+    }
     let args = Args::parse();
     match run(&args) {
         Ok(()) => ExitCode::SUCCESS,

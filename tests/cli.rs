@@ -874,3 +874,53 @@ fn css_and_html_carry_the_smil_keyframes() {
         assert!(!html.contains(remote), "{remote}");
     }
 }
+
+#[test]
+fn a_batch_writes_what_each_job_would_and_reports_failing_lines() {
+    let dir = scratch("batch");
+    let (sq, disc) = (data("square-24.svg"), data("disc.svg"));
+    let out = |name: &str| dir.join(name).to_string_lossy().into_owned();
+    let list = dir.join("jobs.txt");
+    std::fs::write(
+        &list,
+        format!(
+            "# square and disc, both ways\n{sq} {disc} {}\n\n{disc} {sq} {} --points 200 --keyframes 9\n{sq} /missing.svg {}\n{sq} {disc} {} --points\n\"{sq}\" \"{disc}\" {}\n",
+            out("a.svg"),
+            out("b.svg"),
+            out("bad.svg"),
+            out("worse.svg"),
+            out("c.css"),
+        ),
+    )
+    .unwrap();
+    let o = svgmorph(&["batch", list.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("jobs.txt:5: /missing.svg"), "{err}");
+    assert!(err.contains("jobs.txt:6: "), "{err}");
+    assert!(err.contains("2 of 5 jobs failed"), "{err}");
+    assert!(!dir.join("bad.svg").exists() && !dir.join("worse.svg").exists());
+    // Byte for byte what the same jobs write one by one.
+    for (name, extra) in [
+        ("a.svg", &[][..]),
+        ("b.svg", &["--points", "200", "--keyframes", "9"][..]),
+        ("c.css", &[][..]),
+    ] {
+        let (from, to) = if name == "b.svg" {
+            (&disc, &sq)
+        } else {
+            (&sq, &disc)
+        };
+        let alone = out(&format!("alone-{name}"));
+        let mut args = vec![from.as_str(), to.as_str(), "-o", alone.as_str(), "-q"];
+        args.extend_from_slice(extra);
+        succeeds(&args);
+        assert_eq!(
+            std::fs::read(dir.join(name)).unwrap(),
+            std::fs::read(&alone).unwrap(),
+            "{name}"
+        );
+    }
+    // A batch without its list is a usage error.
+    assert_eq!(svgmorph(&["batch"]).status.code(), Some(2));
+}
