@@ -24,11 +24,14 @@ struct Args {
     /// Destination SVG (t = 1); "-" reads standard input.
     to: PathBuf,
     /// Write the animation here ("-" for standard output): animated SVG (.svg), animated GIF
-    /// (.gif), animated PNG (.png, APNG), an HTML preview page (.html) or CSS keyframes (.css),
-    /// by the extension unless --format says.
+    /// (.gif), animated PNG (.png, APNG), an HTML preview page (.html), CSS keyframes (.css) or
+    /// Lottie (.json), by the extension unless --format says.
     #[arg(short, long, value_name = "FILE")]
     output: Option<PathBuf>,
-    /// The format of -o, whatever its extension: svg, gif, png, html or css.
+    /// Frames a second of Lottie output.
+    #[arg(long, value_name = "N", default_value = "60")]
+    fps: f64,
+    /// The format of -o, whatever its extension: svg, gif, png, html, css or lottie.
     #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
     format: Option<Format>,
     /// Drawn behind GIF and PNG frames: none, white, black, #rgb or #rrggbb [default: white
@@ -128,6 +131,8 @@ enum Format {
     Html,
     /// CSS keyframes with a class per shape.
     Css,
+    /// Lottie JSON.
+    Lottie,
 }
 
 /// A --background: a colour, or none.
@@ -145,7 +150,10 @@ fn parse_format(s: &str) -> Result<Format, String> {
         "png" | "apng" => Ok(Format::Png),
         "html" => Ok(Format::Html),
         "css" => Ok(Format::Css),
-        _ => Err(format!("unknown format '{s}' (svg, gif, png, html, css)")),
+        "lottie" | "json" => Ok(Format::Lottie),
+        _ => Err(format!(
+            "unknown format '{s}' (svg, gif, png, html, css, lottie)"
+        )),
     }
 }
 
@@ -295,6 +303,13 @@ fn run(args: &Args) -> Result<(), Error> {
                 }
                 svg
             }
+            Format::Lottie => {
+                if !(args.fps.is_finite() && args.fps > 0.0) {
+                    return Err(Error::Usage("--fps must be a positive number".into()));
+                }
+                let json = output::lottie::lottie(&layers, view_box, &anim, args.fps);
+                json.to_string().into_bytes()
+            }
             Format::Css => {
                 let (css, _) = output::css::stylesheet(&layers, view_box, &anim, "svgmorph");
                 css.into_bytes()
@@ -399,7 +414,8 @@ fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
 }
 
 /// The output extensions svgmorph writes, and their formats.
-const WRITTEN_EXTENSIONS: [(&str, Format); 7] = [
+const WRITTEN_EXTENSIONS: [(&str, Format); 8] = [
+    ("json", Format::Lottie),
     ("svg", Format::Svg),
     ("gif", Format::Gif),
     ("png", Format::Png),
@@ -461,7 +477,7 @@ fn check_paths(args: &Args) -> Result<(), Error> {
     match ext {
         Some(e) if WRITTEN_EXTENSIONS.iter().any(|(w, _)| *w == e) => Ok(()),
         other => Err(Error::Usage(format!(
-            "-o {}: svgmorph writes animated SVG (.svg), GIF (.gif), PNG (.png), an HTML preview (.html) and CSS (.css), not {} (or say which with --format)",
+            "-o {}: svgmorph writes animated SVG (.svg), GIF (.gif), PNG (.png), an HTML preview (.html), CSS (.css) and Lottie (.json), not {} (or say which with --format)",
             out.display(),
             other.map_or("files without an extension".to_string(), |e| format!(
                 ".{e} files"

@@ -924,3 +924,44 @@ fn a_batch_writes_what_each_job_would_and_reports_failing_lines() {
     // A batch without its list is a usage error.
     assert_eq!(svgmorph(&["batch"]).status.code(), Some(2));
 }
+
+#[test]
+fn lottie_has_a_layer_a_shape_and_one_vertex_count_a_ring() {
+    let svg = String::from_utf8(animation_bytes("anim.svg", &["--keyframes", "16"])).unwrap();
+    let text = animation_bytes(
+        "anim.json",
+        &["--keyframes", "16", "--fps", "30", "--duration", "1.5"],
+    );
+    let json: serde_json::Value = serde_json::from_slice(&text).expect("JSON");
+    assert_eq!(json["fr"], 30.0);
+    assert_eq!(json["op"], 45.0);
+    assert_eq!(
+        (json["w"].as_u64(), json["h"].as_u64()),
+        (Some(512), Some(512))
+    );
+    let layers = json["layers"].as_array().unwrap();
+    assert_eq!(layers.len(), 1);
+    assert_eq!(layers[0]["ty"], 4, "a shape layer");
+    let items = layers[0]["shapes"][0]["it"].as_array().unwrap();
+    let kinds: Vec<&str> = items.iter().map(|i| i["ty"].as_str().unwrap()).collect();
+    assert_eq!(kinds.last(), Some(&"tr"));
+    assert!(kinds.contains(&"fl") && kinds[0] == "sh", "{kinds:?}");
+    let fill = items.iter().find(|i| i["ty"] == "fl").unwrap();
+    assert_eq!(fill["r"], 1, "nonzero");
+    let n = smil_keyframes(&svg);
+    for ring in items.iter().filter(|i| i["ty"] == "sh") {
+        let keys = ring["ks"]["k"].as_array().unwrap();
+        assert_eq!(keys.len(), n, "one Lottie keyframe a SMIL keyframe");
+        let counts: Vec<usize> = keys
+            .iter()
+            .map(|k| k["s"][0]["v"].as_array().unwrap().len())
+            .collect();
+        assert!(
+            counts.windows(2).all(|w| w[0] == w[1]) && counts[0] >= 3,
+            "{counts:?}"
+        );
+        let t: Vec<f64> = keys.iter().map(|k| k["t"].as_f64().unwrap()).collect();
+        assert_eq!((t[0], t[n - 1]), (0.0, 45.0));
+        assert!(t.windows(2).all(|w| w[1] > w[0]), "{t:?}");
+    }
+}

@@ -3,6 +3,7 @@
 pub mod css;
 pub mod frames;
 pub mod html;
+pub mod lottie;
 pub mod raster;
 pub mod smil;
 
