@@ -606,7 +606,7 @@ fn an_output_naming_an_input_is_refused_and_the_input_kept() {
 #[test]
 fn an_output_format_not_written_is_refused() {
     let dir = scratch("extension");
-    for name in ["anim.webp", "anim.json", "anim"] {
+    for name in ["anim.webp", "anim.txt", "anim"] {
         let out = dir.join(name);
         let o = svgmorph(&[
             &data("square-24.svg"),
