@@ -3,7 +3,7 @@
 //! four instants per keyframe interval).
 //!
 //! `cargo run --release --example sweep -- [--pairs N] [--seed S] [--list] [--model] [--keyframes N] [--even]
-//!  [--method M] [--write-sample FILE]
+//!  [--method M] [--write-sample FILE] [--from-file FILE]
 //!  FOLDER...`
 //!
 //! Each pair draws its two folders at random (pairs within and across folders), then a file of
@@ -54,10 +54,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .map(|(_, a)| files::svg_files(std::path::Path::new(a)))
         .collect();
-    if folders.iter().all(|f| f.is_empty()) {
+    if folders.iter().all(|f| f.is_empty()) && value("--from-file").is_none() {
         return Err("give one or more folders of SVG files".into());
     }
-    let pairs = sweep::random_pairs(&folders, n, seed);
+    // `--from-file F`: the pairs of F (two paths a line, as --write-sample writes them).
+    let pairs = match value("--from-file") {
+        Some(f) => std::fs::read_to_string(&f)?
+            .lines()
+            .filter_map(|l| l.split_once(' '))
+            .map(|(a, b)| (PathBuf::from(a), PathBuf::from(b.trim())))
+            .collect(),
+        None => sweep::random_pairs(&folders, n, seed),
+    };
     if let Some(file) = value("--write-sample") {
         let text: String = pairs
             .iter()
