@@ -7,15 +7,13 @@
 //! instant; CSS keeps only the last of equal offsets, so the first of the two is written
 //! 0.0001 % earlier.
 
-use super::smil::{fill_at, keyframes, safe_decimals, Animation, Layer, Repeat};
-use super::{number, path_data};
-use crate::Morph;
+use super::number;
+use super::smil::{fill_at, Animation, Layer, Repeat, Written};
 use kurbo::Rect;
-use rayon::prelude::*;
 use std::fmt::Write;
 
-/// The smallest step between written keyframe offsets, in per cent.
-const STEP: f64 = 1e-4;
+/// Steps per per cent of written keyframe offsets.
+const PER_UNIT: f64 = 1e4;
 
 /// A stylesheet for the morphs of `layers`: `@keyframes NAME-i` and a class `.NAME-i` per
 /// layer `i`, and the number of keyframes of each.
@@ -38,25 +36,26 @@ pub fn stylesheet(
     anim: &Animation,
     name: &str,
 ) -> (String, usize) {
-    let morphs: Vec<&Morph> = layers.iter().map(|l| l.0).collect();
-    let keys = keyframes(&morphs, view_box, anim);
-    let decimals = anim
-        .decimals
-        .unwrap_or_else(|| safe_decimals(&keys.frames, super::decimals_for(view_box)));
-    let offsets = offsets(&keys.times);
+    let written = Written::new(layers, view_box, anim);
+    (
+        rules(&written, layers, anim, name),
+        written.keys.times.len(),
+    )
+}
+
+/// The stylesheet of [`stylesheet`] for keyframes already placed.
+pub(super) fn rules(written: &Written, layers: &[Layer], anim: &Animation, name: &str) -> String {
+    let times = &written.keys.times;
+    let offsets = offsets(times);
     let iterations = match anim.repeat {
         Repeat::Count(n) => number(n, 3),
         Repeat::Indefinite => "infinite".into(),
     };
     let mut out = String::new();
     for (i, &(_, fills)) in layers.iter().enumerate() {
-        let ds: Vec<String> = keys
-            .frames
-            .par_iter()
-            .map(|f| path_data(&f[i], decimals))
-            .collect();
+        let ds = written.path_data(i);
         let _ = writeln!(out, "@keyframes {name}-{i} {{");
-        for ((&x, &at), d) in keys.times.iter().zip(&offsets).zip(&ds) {
+        for ((&x, &at), d) in times.iter().zip(&offsets).zip(&ds) {
             let p = fill_at(fills.0, fills.1, anim.easing.apply(x));
             let [r, g, b] = p.rgb;
             let _ = write!(
@@ -77,25 +76,13 @@ pub fn stylesheet(
             number(anim.duration, 3)
         );
     }
-    (out, keys.times.len())
+    out
 }
 
-/// Keyframe offsets in per cent, each at least [`STEP`] after the one before (the first of
-/// two equal wall-clock instants moved earlier, so a jump keeps both its frames).
+/// Keyframe offsets in per cent, to steps of 1 / [`PER_UNIT`], each a step after the one before (see
+/// [`super::apart`]).
 fn offsets(times: &[f64]) -> Vec<f64> {
-    let mut at: Vec<f64> = times
-        .iter()
-        .map(|&x| (100.0 * x / STEP).round() * STEP)
-        .collect();
-    for i in (1..at.len()).rev() {
-        if at[i - 1] > at[i] - STEP {
-            at[i - 1] = at[i] - STEP;
-        }
-    }
-    if let Some(first) = at.first_mut() {
-        *first = first.max(0.0);
-    }
-    at
+    super::apart(times, 100.0, PER_UNIT)
 }
 
 #[cfg(test)]
@@ -104,6 +91,7 @@ mod tests {
 
     #[test]
     fn equal_instants_are_kept_apart_and_in_order() {
+        const STEP: f64 = 1.0 / PER_UNIT;
         let at = offsets(&[0.0, 0.25, 0.5, 0.5, 1.0]);
         assert_eq!(at[0], 0.0);
         assert!(at.windows(2).all(|w| w[1] - w[0] >= STEP * 0.999), "{at:?}");

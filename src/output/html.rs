@@ -3,9 +3,9 @@
 //! Nothing is fetched from the network: the inputs are embedded as `data:` URIs and the script
 //! is inline. Scrubbing uses the Web Animations API (`getAnimations()`, `currentTime`).
 
-use super::css::stylesheet;
+use super::css::rules;
 use super::number;
-use super::smil::{Animation, Layer, Repeat};
+use super::smil::{Animation, Layer, Repeat, Written};
 use kurbo::Rect;
 use std::fmt::Write;
 
@@ -36,15 +36,10 @@ pub fn preview(
     anim: &Animation,
     inputs: [Input<'_>; 2],
 ) -> String {
-    let (css, count) = stylesheet(layers, view_box, anim, "svgmorph");
-    let vb = [
-        view_box.x0,
-        view_box.y0,
-        view_box.width(),
-        view_box.height(),
-    ]
-    .map(|v| number(v, 4))
-    .join(" ");
+    let written = Written::new(layers, view_box, anim);
+    let css = rules(&written, layers, anim, "svgmorph");
+    let count = written.keys.times.len();
+    let vb = super::view_box_attr(view_box);
     let mut paths = String::new();
     for i in 0..layers.len() {
         let _ = write!(paths, "<path class=\"svgmorph-{i}\"/>");
@@ -57,8 +52,8 @@ pub fn preview(
         )
     };
     // Key times for the frame number shown under the slider.
-    let morphs: Vec<&crate::Morph> = layers.iter().map(|l| l.0).collect();
-    let times = super::smil::keyframes(&morphs, view_box, anim)
+    let times = written
+        .keys
         .times
         .iter()
         .map(|&x| number(x, 6))

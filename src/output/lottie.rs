@@ -19,9 +19,6 @@ use serde_json::{json, Value};
 /// The longer side of the composition, in pixels.
 pub const SIZE: f64 = 512.0;
 
-/// The smallest step between keyframe times, in frames.
-const STEP: f64 = 1e-3;
-
 /// The morphs of `layers` as a Lottie animation at `fps` frames a second.
 ///
 /// ```
@@ -155,15 +152,10 @@ pub fn lottie(layers: &[Layer], view_box: Rect, anim: &Animation, fps: f64) -> V
     doc
 }
 
-/// Keyframe times in frames, each at least [`STEP`] after the one before.
+/// Keyframe times in frames, to steps of a thousandth of a frame, each a step after the one before (see
+/// [`super::apart`]).
 fn times(xs: &[f64], frames: f64) -> Vec<f64> {
-    let mut at: Vec<f64> = xs.iter().map(|&x| round(x * frames)).collect();
-    for i in (1..at.len()).rev() {
-        if at[i - 1] > at[i] - STEP {
-            at[i - 1] = at[i] - STEP;
-        }
-    }
-    at
+    super::apart(xs, frames, 1000.0)
 }
 
 /// A number to three decimals (pixels of a 512-pixel composition: well within a pixel).

@@ -30,6 +30,34 @@ pub fn number(v: f64, decimals: usize) -> String {
     s
 }
 
+/// A viewBox attribute: `x y width height`, to four decimals.
+pub(crate) fn view_box_attr(vb: kurbo::Rect) -> String {
+    [vb.x0, vb.y0, vb.width(), vb.height()]
+        .map(|v| number(v, 4))
+        .join(" ")
+}
+
+/// Keyframe instants `xs` (in [0, 1]) scaled by `scale` and rounded to steps of
+/// 1 / `per_unit`, each at least one step after the one before: where two are equal (the two
+/// keyframes of a jump) the first is moved a step earlier, never before 0. For formats that
+/// keep only the last of equal offsets (CSS, Lottie).
+pub(crate) fn apart(xs: &[f64], scale: f64, per_unit: f64) -> Vec<f64> {
+    let step = 1.0 / per_unit;
+    let mut at: Vec<f64> = xs
+        .iter()
+        .map(|&x| (x * scale * per_unit).round() / per_unit)
+        .collect();
+    for i in (1..at.len()).rev() {
+        if at[i - 1] > at[i] - step {
+            at[i - 1] = at[i] - step;
+        }
+    }
+    if let Some(first) = at.first_mut() {
+        *first = first.max(0.0);
+    }
+    at
+}
+
 /// Path data for rings: per ring an absolute `M` then relative `l` offsets and `z`, so every
 /// keyframe has the same commands when the rings have the same lengths.
 ///

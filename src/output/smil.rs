@@ -123,13 +123,41 @@ pub fn animated_svg(
     animated_svg_layers(&[(morph, fills)], view_box, anim)
 }
 
+/// The keyframes of an animation as they are written: placed as the animation asks
+/// ([`keyframes`]), with the decimals they are written at.
+pub struct Written {
+    /// The keyframes.
+    pub keys: Keyframes,
+    /// Decimals of written coordinates: the animation's, or the drawing's default made safe
+    /// ([`safe_decimals`]).
+    pub decimals: usize,
+}
+
+impl Written {
+    /// Places the keyframes of `layers` and chooses their decimals.
+    pub fn new(layers: &[Layer], view_box: Rect, anim: &Animation) -> Written {
+        let morphs: Vec<&Morph> = layers.iter().map(|l| l.0).collect();
+        let keys = keyframes(&morphs, view_box, anim);
+        let decimals = anim
+            .decimals
+            .unwrap_or_else(|| safe_decimals(&keys.frames, super::decimals_for(view_box)));
+        Written { keys, decimals }
+    }
+
+    /// The path data of layer `layer` at every keyframe (on all cores).
+    pub fn path_data(&self, layer: usize) -> Vec<String> {
+        self.keys
+            .frames
+            .par_iter()
+            .map(|f| path_data(&f[layer], self.decimals))
+            .collect()
+    }
+}
+
 /// Writes the animated SVG document of several morphs, one `<path>` each, in order.
 pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -> String {
-    let morphs: Vec<&Morph> = layers.iter().map(|l| l.0).collect();
-    let keys = keyframes(&morphs, view_box, anim);
-    let decimals = anim
-        .decimals
-        .unwrap_or_else(|| safe_decimals(&keys.frames, super::decimals_for(view_box)));
+    let written = Written::new(layers, view_box, anim);
+    let keys = &written.keys;
     let ts: Vec<f64> = keys.times.iter().map(|&x| anim.easing.apply(x)).collect();
     let key_times = keys
         .times
@@ -139,11 +167,7 @@ pub fn animated_svg_layers(layers: &[Layer], view_box: Rect, anim: &Animation) -
         .join(";");
     let mut doc = document(view_box);
     for (i, &(_, fills)) in layers.iter().enumerate() {
-        let ds: Vec<String> = keys
-            .frames
-            .par_iter()
-            .map(|f| path_data(&f[i], decimals))
-            .collect();
+        let ds = written.path_data(i);
         let first = ds[0].clone();
         let mut path = Path::new()
             .set("d", first)
@@ -420,11 +444,8 @@ pub fn static_svg_layers(layers: &[Layer], view_box: Rect, t: f64, decimals: usi
 }
 
 fn document(vb: Rect) -> Document {
-    let vb_attr = [vb.x0, vb.y0, vb.width(), vb.height()]
-        .map(|v| number(v, 4))
-        .join(" ");
     Document::new()
-        .set("viewBox", vb_attr)
+        .set("viewBox", super::view_box_attr(vb))
         .set("width", number(vb.width(), 4))
         .set("height", number(vb.height(), 4))
 }
