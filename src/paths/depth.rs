@@ -222,9 +222,8 @@ mod tests {
         for (i, p) in part.c_in.iter_mut().enumerate() {
             p.y = -0.3 * (i as f64 - 10.0).abs();
         }
-        let first = part.c_out[0];
+        // C_out starts and ends where C_in does (v_I0, v_I1).
         part.c_out[0] = part.c_in[0];
-        assert_eq!(first.x, part.c_in[0].x);
         let last = part.c_out.len() - 1;
         part.c_out[last] = part.c_in[part.c_in.len() - 1];
         let paths = depth(&part, None).expect("depth paths");

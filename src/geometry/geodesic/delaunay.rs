@@ -66,19 +66,7 @@ mod delaunay_tests {
     #[test]
     fn flips_keep_the_area_and_straighten_distances() {
         // A long resampled rectangle: earcut cuts it into slivers, Delaunay into fair triangles.
-        let mut ring = Vec::new();
-        for i in 0..100 {
-            ring.push(Point::new(i as f64, 0.0));
-        }
-        for i in 0..20 {
-            ring.push(Point::new(100.0, i as f64));
-        }
-        for i in 0..100 {
-            ring.push(Point::new(100.0 - i as f64, 20.0));
-        }
-        for i in 0..20 {
-            ring.push(Point::new(0.0, 20.0 - i as f64));
-        }
+        let ring = super::tests::unit_rectangle(100, 20);
         let t = Triangulation::new(&ring).unwrap();
         let area: f64 = t
             .tris

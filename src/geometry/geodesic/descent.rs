@@ -237,19 +237,7 @@ mod descent_tests {
 
     /// A square 10 × 10 with vertices every 1 along its sides, f the height above its bottom.
     fn square() -> (Triangulation, Vec<f64>) {
-        let mut ring = Vec::new();
-        for i in 0..10 {
-            ring.push(Point::new(i as f64, 0.0));
-        }
-        for i in 0..10 {
-            ring.push(Point::new(10.0, i as f64));
-        }
-        for i in 0..10 {
-            ring.push(Point::new(10.0 - i as f64, 10.0));
-        }
-        for i in 0..10 {
-            ring.push(Point::new(0.0, 10.0 - i as f64));
-        }
+        let ring = super::tests::unit_rectangle(10, 10);
         let f = ring.iter().map(|p| p.y).collect();
         (Triangulation::new(&ring).unwrap(), f)
     }

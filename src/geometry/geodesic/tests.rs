@@ -1,6 +1,18 @@
 use super::*;
 use crate::geometry::polygon::chain_length;
 
+/// A `w` × `h` rectangle from the origin, counter-clockwise, with a vertex every unit along
+/// its sides (as a resampled outline is).
+pub(super) fn unit_rectangle(w: usize, h: usize) -> Vec<Point> {
+    let (wf, hf) = (w as f64, h as f64);
+    let mut ring = Vec::with_capacity(2 * (w + h));
+    ring.extend((0..w).map(|i| Point::new(i as f64, 0.0)));
+    ring.extend((0..h).map(|i| Point::new(wf, i as f64)));
+    ring.extend((0..w).map(|i| Point::new(wf - i as f64, hf)));
+    ring.extend((0..h).map(|i| Point::new(0.0, hf - i as f64)));
+    ring
+}
+
 /// A U-shaped polygon (counter-clockwise): the way from one arm's tip to the other's must
 /// go round the inner corners (2,1) and (3,1)... here (1,3) and (2,3) in y-up terms.
 fn u_shape() -> Vec<Point> {
