@@ -211,6 +211,14 @@ mod tests {
                 .filter(|p| (p.y - 4.0 * t).abs() < 1e-6)
                 .count();
             assert!(top >= 20, "t {t}: {section:?}");
+            // Below the front, the sides are grown: their vertices are in place, not on the
+            // way (a vertex leaves only when the front reaches it).
+            for q in part.c_out.iter().filter(|q| q.y < 4.0 * t - 1e-9) {
+                assert!(
+                    section.iter().any(|p| p.distance(*q) < 1e-9),
+                    "t {t}: {q:?} not in place"
+                );
+            }
         }
     }
 
