@@ -27,6 +27,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+pub mod align;
 pub mod chains;
 pub mod distance;
 pub mod error;
@@ -41,6 +42,7 @@ pub mod quality;
 pub mod scene;
 pub mod timeline;
 
+pub use align::Motion;
 pub use error::{Error, Result};
 pub use morph::{Density, Morph, Options};
 pub use paths::{Method, PathShape};

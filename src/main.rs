@@ -113,6 +113,12 @@ struct Args {
     /// (both documents in their own user units).
     #[arg(long, value_name = "fit|keep", default_value = "fit")]
     scale: input::Scale,
+    /// Similar shapes (turned, scaled or moved copies) move rather than grow: auto (when the
+    /// destination laid onto the source covers at least 90 % of their union), off (always
+    /// grow) or rigid (always lay the destination onto the source first). Auto is off with
+    /// --offset or --strict.
+    #[arg(long, value_name = "auto|off|rigid", default_value = "auto")]
+    motion: svgmorph::Motion,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
@@ -270,7 +276,8 @@ fn run(args: &Args) -> Result<(), Error> {
         .with_shape(args.paths)
         .with_strict(args.strict)
         .with_offset(args.offset.map(|(x, y)| kurbo::Vec2::new(x, y)))
-        .with_core(args.core);
+        .with_core(args.core)
+        .with_motion(args.motion);
     let morphed = scene.morph_paired(&options, args.pair)?;
     let morphs = &morphed.layers;
     spinner.set_message("writing");
@@ -494,6 +501,16 @@ fn explain(morph: &Morph) {
         morph.parts.len(),
         morph.vertex_count()
     );
+    match &morph.motion {
+        Some(m) => eprintln!(
+            "svgmorph: motion: the destination laid onto the source by {} (intersection over union {:.4}, as drawn {:.4}; {} overlays); the rest grows in the carried frame",
+            m.onto_source.describe(),
+            m.iou_aligned,
+            m.iou_drawn,
+            m.evaluations
+        ),
+        None => eprintln!("svgmorph: motion: none (the shapes grow as drawn)"),
+    }
     for (i, (part, c)) in morph.layout.parts.iter().zip(&morph.choices).enumerate() {
         let kind = match part.kind {
             PartKind::Absorbed => "absorbed",

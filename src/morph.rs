@@ -1,5 +1,6 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
+use crate::align::{self, Alignment, Motion};
 use crate::chains::Part;
 use crate::chains::{self, Border, Layout, Outline};
 use crate::distance::{self, Split};
@@ -9,6 +10,7 @@ use crate::geometry::resample::{
     crowded_vertices, resample_chain_pinned as resample_chain,
     resample_chain_to_pinned as resample_chain_to, Pins,
 };
+use crate::geometry::similarity::Similarity;
 use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
 use crate::geometry::{translated, Region, Ring};
@@ -60,6 +62,10 @@ pub struct Options {
     pub offset: Option<Vec2>,
     /// Which components of the overlap are the core; by default all of them.
     pub core: CoreChoice,
+    /// Whether similar shapes move (turn, scale, slide) rather than grow; see [`Motion`].
+    /// An explicit `offset`, or `strict` (the paper's method alone), turns [`Motion::Auto`]
+    /// off.
+    pub motion: Motion,
 }
 
 impl Default for Options {
@@ -71,6 +77,7 @@ impl Default for Options {
             strict: false,
             offset: None,
             core: CoreChoice::All,
+            motion: Motion::Auto,
         }
     }
 }
@@ -112,6 +119,12 @@ impl Options {
         self.core = core;
         self
     }
+
+    /// With this choice between motion and growth for similar shapes.
+    pub fn with_motion(mut self, motion: Motion) -> Options {
+        self.motion = motion;
+        self
+    }
 }
 
 /// Resampling density.
@@ -143,6 +156,9 @@ pub struct Morph {
     tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
     pub offset: Vec2,
+    /// The similarity that laid the destination onto the source, when the morph moves
+    /// (see [`Motion`]); `rings_at` carries the frames back by its share of the inverse.
+    pub motion: Option<Alignment>,
     /// How near an edge [`untangle`] takes a vertex of an in-between frame to be.
     reach: f64,
     /// Which vertices of each ring never move (what [`untangle`] leaves alone).
@@ -168,10 +184,25 @@ impl Morph {
         options: &Options,
         choose: impl Fn(usize, &Part) -> Method + Sync,
     ) -> Result<Morph> {
+        // Read each region by its rings' winding (nonzero), as a renderer does.
+        let normal = |r: &Region| {
+            crate::overlap::boolean(
+                r,
+                &Vec::new(),
+                i_overlay::core::overlay_rule::OverlayRule::Subject,
+            )
+        };
+        let (a, b) = rayon::join(|| normal(a), || normal(b));
+        // Similar shapes move: the growth runs between the source and the destination laid
+        // onto it, and the carry takes the frames to where the destination is drawn.
+        let motion = match options.motion {
+            Motion::Auto if options.offset.is_some() || options.strict => None,
+            mode => align::decide(mode, &a, &b),
+        };
         let mut options = *options;
         let first = options.density;
         loop {
-            let morph = Morph::build(a, b, &options, &choose)?;
+            let morph = Morph::build(&a, &b, motion, &options, &choose)?;
             match (morph.check_ends(), options.density, first) {
                 (Ok(()), _, _) => return Ok(morph),
                 (Err(_), Density::Points(n), Density::Points(n0)) if n < MAX_REFINE * n0 => {
@@ -185,28 +216,32 @@ impl Morph {
     fn build(
         a: &Region,
         b: &Region,
+        motion: Option<Alignment>,
         options: &Options,
         choose: impl Fn(usize, &Part) -> Method + Sync,
     ) -> Result<Morph> {
-        // Read each region by its rings' winding (nonzero), as a renderer does.
-        let normal = |r: &Region| {
-            crate::overlap::boolean(
-                r,
-                &Vec::new(),
-                i_overlay::core::overlay_rule::OverlayRule::Subject,
-            )
+        let drawn_b = b;
+        let laid;
+        let b = match motion {
+            Some(m) => {
+                laid = m.onto_source.region(b);
+                &laid
+            }
+            None => b,
         };
-        let (a, b) = rayon::join(|| normal(a), || normal(b));
-        let (a, b) = (&a, &b);
         // Where the shapes do not overlap, the destination is moved onto the source for the
         // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
-        let mut offset = options.offset.unwrap_or(Vec2::ZERO);
+        let mut offset = match motion {
+            Some(_) => Vec2::ZERO,
+            None => options.offset.unwrap_or(Vec2::ZERO),
+        };
         let overlap = |b: &Region| overlap_with_core(a, b, options.core).map_err(Error::Usage);
         let mut ov = overlap(&translated(b, offset))?;
         if ov.core.is_empty()
             && !a.is_empty()
             && !b.is_empty()
             && options.offset.is_none()
+            && motion.is_none()
             && !options.strict
         {
             offset = centroid(a) - centroid(b);
@@ -262,7 +297,7 @@ impl Morph {
             .collect();
         let morph = Morph {
             a: a.clone(),
-            b: b.clone(),
+            b: drawn_b.clone(),
             overlap: ov,
             layout,
             parts,
@@ -270,6 +305,7 @@ impl Morph {
             islands,
             tracks,
             offset,
+            motion,
             reach: UNTANGLE_REACH * spacing,
             fixed,
         };
@@ -319,7 +355,43 @@ impl Morph {
                 *p += back;
             }
         }
+        if let Some(carry) = self.carry(t) {
+            for p in rings.iter_mut().flatten() {
+                *p = carry.apply(*p);
+            }
+        }
         rings
+    }
+
+    /// The similarity that carries the growth's frame at morph time `t` to where the frame
+    /// is shown: the share `t` of the way from the identity to the inverse of the alignment
+    /// (angle linearly, scale geometrically, pivot in a straight line). `None` when the morph
+    /// does not move, or at `t = 0`.
+    pub fn carry(&self, t: f64) -> Option<Similarity> {
+        let t = t.clamp(0.0, 1.0);
+        self.motion
+            .filter(|_| t > 0.0)
+            .map(|m| m.onto_source.inverse().at(t))
+    }
+
+    /// The destination where the growth meets it: laid onto the source when the morph moves,
+    /// moved by the offset when the shapes were moved to overlap, as drawn otherwise.
+    pub fn placed_destination(&self) -> Region {
+        match self.motion {
+            Some(m) => m.onto_source.region(&self.b),
+            None => translated(&self.b, self.offset),
+        }
+    }
+
+    /// `region`, shown at morph time `t`, taken back into the growth's frame (where the core
+    /// and the parts are): the inverse of what [`Morph::rings_at`] does after the growth.
+    pub fn unmoved(&self, t: f64, region: &Region) -> Region {
+        let t = t.clamp(0.0, 1.0);
+        match self.carry(t) {
+            Some(c) => c.inverse().region(region),
+            None if self.offset != Vec2::ZERO => translated(region, self.offset * t),
+            None => region.clone(),
+        }
     }
 
     /// Number of vertices of all the morphing outlines together (the same at every t).

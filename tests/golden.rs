@@ -1,4 +1,4 @@
-//! Golden frames in resvg's style: frames of three morphs rendered at a fixed size and compared
+//! Golden frames in resvg's style: frames of four morphs rendered at a fixed size and compared
 //! with reference PNGs in tests/golden/; a pixel differs when any RGBA channel differs by more
 //! than 1, and a frame passes with no differing pixel. On failure a side-by-side image
 //! (reference, actual, difference in red) is written to target/golden-diff/.
@@ -9,23 +9,35 @@ mod common;
 use resvg::tiny_skia::{Pixmap, PremultipliedColorU8};
 use std::path::PathBuf;
 use svgmorph::output::frames::render;
+use svgmorph::{input, Morph, Motion, Options};
 
 const SIZE: u32 = 128;
-const CASES: [(&str, &str, &str); 3] = [
+/// Name, source, destination, and whether similar shapes move: the two discs (the same disc
+/// moved) would slide, so they are kept growing, the paper's own example; the fish turns.
+const CASES: [(&str, &str, &str, Motion); 4] = [
     (
         "square-spiral",
         "synthetic/square.svg",
         "synthetic/square-spiral.svg",
+        Motion::Auto,
     ),
     (
         "body-tentacles",
         "synthetic/body.svg",
         "synthetic/tentacles.svg",
+        Motion::Auto,
     ),
     (
         "disc-a-disc-b",
         "synthetic/disc-a.svg",
         "synthetic/disc-b.svg",
+        Motion::Off,
+    ),
+    (
+        "fish-turn",
+        "fontawesome/fish.svg",
+        "fontawesome/fish-rotated.svg",
+        Motion::Auto,
     ),
 ];
 
@@ -70,14 +82,12 @@ fn channel_diff(a: PremultipliedColorU8, b: PremultipliedColorU8) -> u8 {
 fn frames_match_their_references() {
     let bless = std::env::var_os("SVGMORPH_BLESS").is_some();
     let mut failures = Vec::new();
-    for (name, a, b) in CASES {
-        let pair = common::Pair {
-            a: a.into(),
-            b: b.into(),
-            category: String::new(),
-            needs: Vec::new(),
-        };
-        let (m, da, db, vb) = common::morph(&pair).expect("morphs");
+    for (name, a, b, motion) in CASES {
+        let da = input::load(&common::corpus().join(a)).expect("source loads");
+        let mut db = input::load(&common::corpus().join(b)).expect("destination loads");
+        let vb = input::place(&da, &mut db);
+        let options = Options::default().with_motion(motion);
+        let m = Morph::new(&da.region, &db.region, &options).expect("morphs");
         for t in [0.25, 0.5, 0.75] {
             let got = render(&m, vb, (da.fill, db.fill), t, (SIZE, SIZE)).unwrap();
             let path = reference(name, t);

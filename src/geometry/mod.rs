@@ -9,6 +9,7 @@ pub mod flatten;
 pub mod geodesic;
 pub mod polygon;
 pub mod resample;
+pub mod similarity;
 pub mod untangle;
 
 pub use kurbo::Point;

@@ -156,7 +156,7 @@ impl<'a> Reference<'a> {
         // A morph of shapes moved to overlap happens where they were put (the destination
         // moved by the offset), and the move is undone over time: core, parts and A ∪ B are
         // measured there, against the frame with its share of the move taken back out.
-        let placed = crate::geometry::translated(&morph.b, morph.offset);
+        let placed = morph.placed_destination();
         let union = boolean(&morph.a, &placed, OverlayRule::Union);
         let areas = [
             region_area(c),
@@ -182,11 +182,7 @@ impl<'a> Reference<'a> {
         let morph = self.morph;
         let [ac, ap, aq, au] = self.areas;
         let mr = as_region(rings);
-        let here = if morph.offset == kurbo::Vec2::ZERO {
-            mr.clone()
-        } else {
-            crate::geometry::translated(&mr, morph.offset * t)
-        };
+        let here = morph.unmoved(t, &mr);
         let end_error = match end {
             End::Source => area_with(&mr, &morph.a, OverlayRule::Xor) / region_area(&morph.a),
             End::Destination => area_with(&mr, &morph.b, OverlayRule::Xor) / region_area(&morph.b),
