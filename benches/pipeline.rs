@@ -208,5 +208,33 @@ fn frames(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, whole_morph, stages, frames);
+/// Alignment (`align::decide`, what `--motion auto` adds to every morph) against the whole
+/// morph at the default density: a fish into the fish turned by 90° (similar: the full search
+/// runs, then the morph moves), and the disc into the star (the moments differ; the search
+/// stops there) and body into tentacles (dissimilar).
+fn motion(c: &mut Criterion) {
+    use svgmorph::align::{decide, Motion};
+    let mut g = c.benchmark_group("motion");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/fontawesome");
+    let load = |name: &str| input::load(&dir.join(name)).ok();
+    let mut pairs: Vec<(&str, Region, Region)> = Vec::new();
+    if let (Some(a), Some(mut b)) = (load("fish.svg"), load("fish-rotated.svg")) {
+        input::place(&a, &mut b);
+        pairs.push(("fish turned", a.region, b.region));
+    }
+    let (da, db) = disc_star(2_000);
+    pairs.push(("disc star", da, db));
+    pairs.extend(corpus_pair().map(|(a, b)| ("body tentacles", a, b)));
+    for (name, a, b) in &pairs {
+        g.bench_function(format!("align {name}"), |bench| {
+            bench.iter(|| black_box(decide(Motion::Auto, a, b)))
+        });
+        g.bench_function(format!("morph {name}"), |bench| {
+            bench.iter(|| black_box(Morph::new(a, b, &Options::default()).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, whole_morph, stages, frames, motion);
 criterion_main!(benches);

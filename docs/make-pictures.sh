@@ -10,9 +10,10 @@ cargo run --release --quiet --example filmstrip -- docs/filmstrip.png \
   $C/fontawesome/square.svg $C/fontawesome/plus.svg \
   $C/fontawesome/star.svg $C/fontawesome/circle.svg \
   $C/synthetic/disc-a.svg $C/synthetic/disc-b.svg
-# One row per method (perimeter, midpoint, projection, auto) for each pair; a pair that cannot
-# be morphed yet is reported and left out.
-cargo run --release --quiet --example filmstrip -- --methods perimeter,midpoint,projection,auto docs/methods.png \
+# One row per method (perimeter, midpoint, projection, auto) for each pair, all grown (the two
+# discs, the same disc moved, would slide); a pair that cannot be morphed yet is reported and
+# left out.
+cargo run --release --quiet --example filmstrip -- --motion off --methods perimeter,midpoint,projection,auto docs/methods.png \
   examples/square.svg examples/square-spiral.svg \
   examples/body.svg examples/tentacles.svg \
   $C/phosphor/butterfly-fill.svg $C/phosphor/alien-fill.svg \
@@ -29,3 +30,9 @@ cargo run --release --quiet --example filmstrip -- docs/real-world.png \
   $C/fontawesome/hand-fist.svg $C/fontawesome/hand.svg \
   $C/fontawesome/plus.svg $C/fontawesome/fish.svg \
   $C/synthetic/square.svg $C/synthetic/disc-big.svg
+# Similar shapes move: a quarter turn, an eighth of a turn, a badge scaled up.
+M=examples/motion
+cargo run --release --quiet --example filmstrip -- docs/motion-filmstrip.png \
+  $M/arrow-up.svg $M/arrow-right.svg \
+  $M/plus.svg $M/x-mark.svg \
+  $M/badge-small.svg $M/badge.svg

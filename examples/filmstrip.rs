@@ -1,18 +1,19 @@
 //! Renders filmstrips of morphs at t = 0, 0.25, 0.5, 0.75, 1 into one PNG: one row per pair,
 //! or with `--methods`, one row per method for each pair (a thin grey rule between pairs).
 //!
-//! `cargo run --release --example filmstrip -- [--paths P] [--methods M,M,...] OUT.png A.svg B.svg [A2.svg B2.svg ...]`
+//! `cargo run --release --example filmstrip -- [--paths P] [--methods M,M,...] [--motion auto|off|rigid] OUT.png A.svg B.svg [A2.svg B2.svg ...]`
 //!
 //! A pair that cannot be morphed is reported and left out.
 
 use resvg::tiny_skia::{Color, Pixmap, Rect, Transform};
 use svgmorph::output::frames::filmstrip;
-use svgmorph::{input, Method, Morph, Options, PathShape};
+use svgmorph::{input, Method, Morph, Motion, Options, PathShape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     let mut shape = PathShape::Auto;
     let mut methods = vec![Method::Auto];
+    let mut motion = Motion::Auto;
     while args.first().is_some_and(|a| a.starts_with("--")) && args.len() > 1 {
         match args[0].as_str() {
             "--paths" => {
@@ -28,12 +29,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .map(str::parse)
                     .collect::<Result<_, _>>()?
             }
+            "--motion" => motion = args[1].parse()?,
             other => return Err(format!("unknown option {other}").into()),
         }
         args.drain(..2);
     }
     if args.len() < 3 || args.len().is_multiple_of(2) {
-        return Err("usage: filmstrip [--paths P] [--methods M,...] OUT.png A.svg B.svg [A2.svg B2.svg ...]".into());
+        return Err("usage: filmstrip [--paths P] [--methods M,...] [--motion M] OUT.png A.svg B.svg [A2.svg B2.svg ...]".into());
     }
     let cell = 160;
     let times = [0.0, 0.25, 0.5, 0.75, 1.0];
@@ -46,7 +48,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             match Morph::new(
                 &a.region,
                 &b.region,
-                &Options::default().with_method(method).with_shape(shape),
+                &Options::default()
+                    .with_method(method)
+                    .with_shape(shape)
+                    .with_motion(motion),
             ) {
                 Ok(m) => rows.push((filmstrip(&m, vb, (a.fill, b.fill), &times, cell)?, k == 0)),
                 Err(e) => {

@@ -8,11 +8,12 @@
 //! `--all` only the pairs whose `needs` is empty are morphed. `--paths` takes boundary, taut or
 //! auto. `--write-thresholds FILE` writes, for every growth and curled pair and every method,
 //! the measures now reached with a small margin: `tests/quality.rs` fails when a later change
-//! does worse than that file says.
+//! does worse than that file says. Growth is measured (`Motion::Off`: similar shapes, such as
+//! the two discs, would move instead).
 
 use std::collections::BTreeMap;
 use svgmorph::quality::{measure, Measures};
-use svgmorph::{input, Method, Morph, Options, PathShape};
+use svgmorph::{input, Method, Morph, Motion, Options, PathShape};
 
 const METHODS: [(&str, Method); 5] = [
     ("auto", Method::Auto),
@@ -85,7 +86,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let da = input::load(format!("{corpus}/{a}").as_ref())?;
                 let mut db = input::load(format!("{corpus}/{b}").as_ref())?;
                 input::place(&da, &mut db);
-                let options = Options::default().with_method(method).with_shape(shape);
+                let options = Options::default()
+                    .with_method(method)
+                    .with_shape(shape)
+                    .with_motion(Motion::Off);
                 let m = Morph::new(&da.region, &db.region, &options)?;
                 Ok(measure(&m, 30))
             })();

@@ -13,15 +13,16 @@
 //!    gear, have several equally good turns) are scored by intersection over union of the
 //!    regions with their vertices thinned to at most [`COARSE_VERTICES`].
 //! 3. The best [`REFINED`] candidates are refined by a compass search over turn, log scale and
-//!    translation on the thinned regions, and the winner again on the full regions, to a
-//!    hundredth of a degree.
+//!    translation on the thinned regions, and the winner again on the regions thinned to
+//!    [`FINE_VERTICES`] (an icon's whole outline), to a hundredth of a degree.
 //!
 //! Of equally good turns (within [`TIE`] of intersection over union) the smallest is taken: a
 //! plus becomes an x by an eighth of a turn, not three.
 //!
 //! What it costs: some 26 overlays of the thinned regions for the candidates and one to two
 //! hundred for the refinement (each some tens of microseconds at icon size), then a few dozen
-//! on the full regions; `svgmorph --explain` prints the count.
+//! on the finer regions; `svgmorph --explain` prints the count. The cost does not grow with
+//! `--points`: alignment works on the flattened outlines, not the resampled ones.
 
 use crate::geometry::polygon::region_area;
 use crate::geometry::similarity::{Moments, Similarity};
@@ -34,8 +35,8 @@ use std::str::FromStr;
 /// Whether a morph may move the destination onto the source.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Motion {
-    /// Move when the aligned shapes nearly coincide ([`MOTION_IOU`]) and aligning gains
-    /// something over the shapes as drawn ([`MOTION_GAIN`]); grow otherwise.
+    /// Move when the aligned shapes nearly coincide ([`MOTION_IOU`]) and aligning takes away
+    /// most of what differs as drawn ([`MOTION_GAIN`]); grow otherwise.
     #[default]
     Auto,
     /// Never move: grow the shapes as drawn.
@@ -60,12 +61,16 @@ impl FromStr for Motion {
 /// symmetric difference is at most a tenth of their union.
 pub const MOTION_IOU: f64 = 0.9;
 
-/// How much intersection over union aligning must gain over the shapes as drawn for
-/// [`Motion::Auto`] to move them: shapes that already coincide are left to grow.
-pub const MOTION_GAIN: f64 = 0.02;
+/// The share of the symmetric difference as drawn that aligning must take away for
+/// [`Motion::Auto`] to move the shapes: shapes that already nearly coincide (a circle into
+/// a circle with a check cut out) grow in place rather than turn to line up their details.
+pub const MOTION_GAIN: f64 = 0.5;
 
 /// At most this many vertices in the thinned regions that candidates are scored on.
 pub const COARSE_VERTICES: usize = 600;
+
+/// At most this many vertices in the regions the winner is refined on (all of an icon's).
+pub const FINE_VERTICES: usize = 5_000;
 
 /// How many of the best candidate turns are refined.
 pub const REFINED: usize = 3;
@@ -88,9 +93,11 @@ pub struct Alignment {
 
 impl Alignment {
     /// Whether [`Motion::Auto`] moves the shapes: they nearly coincide when aligned, and
-    /// aligning gains something.
+    /// aligning takes away at least [`MOTION_GAIN`] of their symmetric difference as drawn
+    /// (`1 − IoU` is the symmetric difference's share of the union).
     pub fn is_similar(&self) -> bool {
-        self.iou_aligned >= MOTION_IOU && self.iou_aligned - self.iou_drawn >= MOTION_GAIN
+        self.iou_aligned >= MOTION_IOU
+            && 1.0 - self.iou_aligned <= (1.0 - MOTION_GAIN) * (1.0 - self.iou_drawn)
     }
 }
 
@@ -295,18 +302,19 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
     let (start, _) = refined
         .into_iter()
         .min_by(|x, y| x.0.angle.abs().total_cmp(&y.0.angle.abs()))?;
+    let (fa, fb) = (thinned(a, FINE_VERTICES), thinned(b, FINE_VERTICES));
     let mut full = Scorer {
-        a,
-        b,
-        area_a: ma.area,
-        area_b: mb.area,
+        a: &fa,
+        b: &fb,
+        area_a: region_area(&fa),
+        area_b: region_area(&fb),
         evaluations: coarse.evaluations,
         ..coarse
     };
     let start_score = full.iou(&start);
     let (pose, iou_aligned) = full.refine((start, start_score), size, 0.01f64.to_radians());
-    let inter = crate::overlap::boolean_area(a, b, OverlayRule::Intersect);
-    let iou_drawn = inter / (ma.area + mb.area - inter).max(f64::MIN_POSITIVE);
+    let inter = crate::overlap::boolean_area(&fa, &fb, OverlayRule::Intersect);
+    let iou_drawn = inter / (full.area_a + full.area_b - inter).max(f64::MIN_POSITIVE);
     let mut onto_source = full.similarity(&pose);
     onto_source.angle = wrap(onto_source.angle);
     Some(Alignment {

@@ -5,6 +5,8 @@
 //! the parts of the source outside it are absorbed into the core and the parts of the
 //! destination grow out of it. The modules follow the paper's pipeline:
 //!
+//! 0. [`align`]: the similarity that lays the destination onto the source; similar shapes
+//!    move (turn, scale, slide) and only what still differs grows (beyond the paper).
 //! 1. [`input`]: SVG to regions (usvg, kurbo flattening).
 //! 2. [`overlap`]: core and parts (i_overlay).
 //! 3. [`geometry::resample`]: equidistant resampling of every chain.

@@ -283,7 +283,7 @@ fn run(args: &Args) -> Result<(), Error> {
     spinner.set_message("writing");
     if args.explain {
         for (m, _) in morphs {
-            explain(m);
+            explain(m, args.motion);
         }
     }
     let layers: Vec<smil::Layer> = morphs.iter().map(|(m, f)| (m, *f)).collect();
@@ -494,7 +494,7 @@ fn check_paths(args: &Args) -> Result<(), Error> {
 }
 
 /// Prints why each part got its method, to standard error.
-fn explain(morph: &Morph) {
+fn explain(morph: &Morph, motion: svgmorph::Motion) {
     use svgmorph::chains::PartKind;
     eprintln!(
         "svgmorph: {} parts, {} vertices",
@@ -503,13 +503,28 @@ fn explain(morph: &Morph) {
     );
     match &morph.motion {
         Some(m) => eprintln!(
-            "svgmorph: motion: the destination laid onto the source by {} (intersection over union {:.4}, as drawn {:.4}; {} overlays); the rest grows in the carried frame",
-            m.onto_source.describe(),
+            "svgmorph: motion: the source is carried onto the destination by {} (laid onto the source, the destination covers {:.4} of their union, {:.4} as drawn; {} overlays); the rest grows in the carried frame",
+            m.onto_source.inverse().describe(),
             m.iou_aligned,
             m.iou_drawn,
             m.evaluations
         ),
-        None => eprintln!("svgmorph: motion: none (the shapes grow as drawn)"),
+        None if motion == svgmorph::Motion::Off => {
+            eprintln!("svgmorph: motion: none (--motion off); the shapes grow as drawn")
+        }
+        None => {
+            use svgmorph::align::{align, MOTION_GAIN, MOTION_IOU};
+            let why = match align(&morph.a, &morph.b) {
+                Some(al) => format!(
+                    "carried at best (by {}) the source covers {:.4} of the shapes' union, {:.4} as drawn; motion needs {MOTION_IOU}, aligning taking away {MOTION_GAIN} of the difference, and no --offset or --strict",
+                    al.onto_source.inverse().describe(),
+                    al.iou_aligned,
+                    al.iou_drawn
+                ),
+                None => "a shape has no area".to_string(),
+            };
+            eprintln!("svgmorph: motion: none, the shapes grow as drawn: {why}")
+        }
     }
     for (i, (part, c)) in morph.layout.parts.iter().zip(&morph.choices).enumerate() {
         let kind = match part.kind {

@@ -1,12 +1,14 @@
 //! The quality guard: every growth and curled pair of the corpus, with every method, must do at
 //! least as well as `tests/quality-thresholds.json` says (today's measures with a small margin,
 //! written by `cargo run --release --example report -- --write-thresholds
-//! tests/quality-thresholds.json`). A pair listed as morphing must still morph.
+//! tests/quality-thresholds.json`). A pair listed as morphing must still morph. Growth is
+//! measured (`Motion::Off`: the two discs, the same disc moved, would slide; motion has
+//! `tests/motion.rs`).
 
 mod common;
 
 use svgmorph::quality::measure;
-use svgmorph::{input, Method, Morph, Options};
+use svgmorph::{input, Method, Morph, Motion, Options};
 
 #[test]
 fn growth_and_curled_pairs_do_not_get_worse() {
@@ -38,7 +40,9 @@ fn growth_and_curled_pairs_do_not_get_worse() {
                 let a = input::load(&common::corpus().join(&pair.a))?;
                 let mut b = input::load(&common::corpus().join(&pair.b))?;
                 input::place(&a, &mut b);
-                let options = Options::default().with_method(method);
+                let options = Options::default()
+                    .with_method(method)
+                    .with_motion(Motion::Off);
                 Ok(measure(&Morph::new(&a.region, &b.region, &options)?, 30))
             })();
             let m = match (result, limit["morphs"].as_bool() == Some(true)) {
