@@ -12,23 +12,29 @@
 //! 2. Besides the axis candidates, turns every 15° (shapes with no principal axis, a plus, a
 //!    gear, have several equally good turns) are scored by intersection over union of the
 //!    regions with their vertices thinned to at most [`COARSE_VERTICES`].
-//! 3. The best [`REFINED`] candidates are refined by a compass search over turn, log scale and
-//!    translation on the thinned regions, and the winner again on the regions thinned to
-//!    [`FINE_VERTICES`] (an icon's whole outline), to a hundredth of a degree.
+//! 3. The best [`REFINED`] candidates (within [`SEED_MARGIN`] of the best) are refined by
+//!    iterative closest points both ways between the outlines (thinned to [`FINE_VERTICES`]),
+//!    each round the least-squares similarity of the nearest pairs in closed form; each result
+//!    is scored by intersection over union. Fitting outlines is not quite laying areas best
+//!    when the shapes are not exact copies, so a winner under [`POLISH_BELOW`] is polished by
+//!    a compass search on the intersection over union (turn, log scale, move) to 0.05°.
 //!
 //! Of equally good turns (within [`TIE`] of intersection over union) the smallest is taken: a
 //! plus becomes an x by an eighth of a turn, not three.
 //!
-//! What it costs: some 26 overlays of the thinned regions for the candidates and one to two
-//! hundred for the refinement (each some tens of microseconds at icon size), then a few dozen
-//! on the finer regions; `svgmorph --explain` prints the count. The cost does not grow with
-//! `--points`: alignment works on the flattened outlines, not the resampled ones.
+//! What it costs: about 30 overlays of icon-sized outlines and a few milliseconds of nearest
+//! point queries for an exact copy (2 ms for a fish turned by 90°); a near copy that needs
+//! polishing, one to two hundred more (some 20 ms for a plus into a shorter-armed x). The
+//! search works on the flattened outlines, not the resampled ones, so `--points` does not
+//! change it; `svgmorph --explain` prints the overlay count. Dissimilar shapes stop at step 1.
 
 use crate::geometry::polygon::region_area;
 use crate::geometry::similarity::{Moments, Similarity};
 use crate::geometry::{Point, Region};
 use i_overlay::core::overlay_rule::OverlayRule;
 use kurbo::Vec2;
+use rstar::primitives::Line;
+use rstar::RTree;
 use std::f64::consts::PI;
 use std::str::FromStr;
 
@@ -66,14 +72,22 @@ pub const MOTION_IOU: f64 = 0.9;
 /// a circle with a check cut out) grow in place rather than turn to line up their details.
 pub const MOTION_GAIN: f64 = 0.5;
 
+/// Shapes whose symmetric difference as drawn is at most this share of their union coincide
+/// already: they grow in place, as without motion.
+pub const COINCIDE: f64 = 1e-3;
+
 /// At most this many vertices in the thinned regions that candidates are scored on.
-pub const COARSE_VERTICES: usize = 600;
+pub const COARSE_VERTICES: usize = 120;
 
 /// At most this many vertices in the regions the winner is refined on (all of an icon's).
 pub const FINE_VERTICES: usize = 5_000;
 
 /// How many of the best candidate turns are refined.
-pub const REFINED: usize = 3;
+pub const REFINED: usize = 2;
+
+/// Candidates whose intersection over union (thinned) is this far below the best one's are
+/// not refined.
+pub const SEED_MARGIN: f64 = 0.1;
 
 /// Turns whose intersection over union differs by less than this are equally good.
 pub const TIE: f64 = 2e-3;
@@ -96,8 +110,8 @@ impl Alignment {
     /// aligning takes away at least [`MOTION_GAIN`] of their symmetric difference as drawn
     /// (`1 − IoU` is the symmetric difference's share of the union).
     pub fn is_similar(&self) -> bool {
-        self.iou_aligned >= MOTION_IOU
-            && 1.0 - self.iou_aligned <= (1.0 - MOTION_GAIN) * (1.0 - self.iou_drawn)
+        let (aligned, drawn) = (1.0 - self.iou_aligned, 1.0 - self.iou_drawn);
+        self.iou_aligned >= MOTION_IOU && drawn > COINCIDE && aligned <= (1.0 - MOTION_GAIN) * drawn
     }
 }
 
@@ -134,83 +148,211 @@ pub fn align(a: &Region, b: &Region) -> Option<Alignment> {
     align_with(a, b, &Moments::of(a), &Moments::of(b))
 }
 
-/// A candidate: turn, log of the scale's correction, and the move of the centroid.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Pose {
-    angle: f64,
-    log_scale: f64,
-    shift: Vec2,
+/// Intersection over union of `a` and `b` carried by `s`, given their areas.
+fn iou_of(a: &Region, b: &Region, areas: (f64, f64), s: &Similarity) -> f64 {
+    let inter = crate::overlap::boolean_area(a, &s.region(b), OverlayRule::Intersect);
+    let union = areas.0 + s.scale * s.scale * areas.1 - inter;
+    if union > 0.0 {
+        inter / union
+    } else {
+        0.0
+    }
 }
 
-/// Intersection over union of `a` and `b` carried by poses, counting the overlays.
-struct Scorer<'r> {
-    a: &'r Region,
-    b: &'r Region,
-    area_a: f64,
-    area_b: f64,
-    from: Point,
-    to: Point,
-    scale: f64,
-    evaluations: usize,
+/// A region's outline for nearest-point queries, and points spread evenly along it.
+struct Outline {
+    tree: RTree<Line<[f64; 2]>>,
+    samples: Vec<Point>,
 }
 
-impl Scorer<'_> {
-    fn similarity(&self, p: &Pose) -> Similarity {
-        Similarity {
-            pivot: self.from,
-            to: self.to + p.shift,
-            angle: p.angle,
-            scale: self.scale * p.log_scale.exp(),
-        }
-    }
-
-    fn iou(&mut self, p: &Pose) -> f64 {
-        self.evaluations += 1;
-        let s = self.similarity(p);
-        let inter = crate::overlap::boolean_area(self.a, &s.region(self.b), OverlayRule::Intersect);
-        let union = self.area_a + s.scale * s.scale * self.area_b - inter;
-        if union > 0.0 {
-            inter / union
-        } else {
-            0.0
-        }
-    }
-
-    /// Compass search from `start` (with its score) until the turn's step is below
-    /// `min_turn`; steps double after a move and halve after a round without one.
-    fn refine(&mut self, start: (Pose, f64), size: f64, min_turn: f64) -> (Pose, f64) {
-        let (mut best, mut score) = start;
-        let mut steps = [7.5f64.to_radians(), 0.05, 0.05 * size, 0.05 * size];
-        let first = steps;
-        while steps[0] >= min_turn {
-            let mut moved = false;
-            for k in 0..4 {
-                for sign in [1.0, -1.0] {
-                    let mut p = best;
-                    let d = sign * steps[k];
-                    match k {
-                        0 => p.angle += d,
-                        1 => p.log_scale += d,
-                        2 => p.shift.x += d,
-                        _ => p.shift.y += d,
-                    }
-                    let s = self.iou(&p);
-                    if s > score {
-                        (best, score, moved) = (p, s, true);
-                        steps[k] = (2.0 * steps[k]).min(first[k]);
-                        break;
-                    }
-                }
-            }
-            if !moved {
-                for s in &mut steps {
-                    *s *= 0.5;
+impl Outline {
+    fn new(r: &Region, samples: usize) -> Outline {
+        let mut lines = Vec::new();
+        for ring in r.iter().flatten() {
+            for k in 0..ring.len() {
+                let (p, q) = (ring[k], ring[(k + 1) % ring.len()]);
+                if p != q {
+                    lines.push(Line::new([p.x, p.y], [q.x, q.y]));
                 }
             }
         }
-        (best, score)
+        let total: f64 = lines.iter().map(length).sum();
+        let step = total / samples.max(1) as f64;
+        let mut points = Vec::with_capacity(samples + 1);
+        let mut carry = 0.0;
+        for l in &lines {
+            let len = length(l);
+            while carry < len && step > 0.0 {
+                let u = carry / len;
+                points.push(Point::new(
+                    l.from[0] + u * (l.to[0] - l.from[0]),
+                    l.from[1] + u * (l.to[1] - l.from[1]),
+                ));
+                carry += step;
+            }
+            carry -= len;
+        }
+        Outline {
+            tree: RTree::bulk_load(lines),
+            samples: points,
+        }
+    }
+
+    fn nearest(&self, p: Point) -> Option<Point> {
+        let q = [p.x, p.y];
+        self.tree
+            .nearest_neighbor(&q)
+            .map(|l| l.nearest_point(&q))
+            .map(|n| Point::new(n[0], n[1]))
     }
 }
+
+fn length(l: &Line<[f64; 2]>) -> f64 {
+    (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1])
+}
+
+/// The similarity `q ≈ s(p)` that best fits pairs of points in the least-squares sense
+/// (Umeyama's closed form in the plane), about the pairs' mean `p`.
+fn fit(pairs: &[(Point, Point)]) -> Option<Similarity> {
+    let n = pairs.len() as f64;
+    if pairs.len() < 3 {
+        return None;
+    }
+    let (mut pm, mut qm) = (Vec2::ZERO, Vec2::ZERO);
+    for (p, q) in pairs {
+        pm += p.to_vec2();
+        qm += q.to_vec2();
+    }
+    let (pm, qm) = (pm / n, qm / n);
+    let (mut dot, mut cross, mut norm) = (0.0, 0.0, 0.0);
+    for (p, q) in pairs {
+        let (u, v) = (p.to_vec2() - pm, q.to_vec2() - qm);
+        dot += u.dot(v);
+        cross += u.cross(v);
+        norm += u.hypot2();
+    }
+    let scale = dot.hypot(cross) / norm;
+    (norm > 0.0 && scale.is_finite() && scale > 0.0).then(|| Similarity {
+        pivot: pm.to_point(),
+        to: qm.to_point(),
+        angle: cross.atan2(dot),
+        scale,
+    })
+}
+
+/// `s` rewritten about `pivot` (the same map).
+fn about(s: &Similarity, pivot: Point) -> Similarity {
+    Similarity {
+        pivot,
+        to: s.apply(pivot),
+        ..*s
+    }
+}
+
+/// Iterative closest points, both ways: the points spread on `b`'s outline carried by the
+/// similarity are paired with their nearest points on `a`'s, and `a`'s with the nearest on
+/// `b`'s carried outline; the similarity that fits the pairs best (the farthest sixth of the
+/// pairs left out, for what does not match) is the next guess, until it stops moving.
+fn icp(a: &Outline, b: &Outline, start: Similarity, size: f64) -> Similarity {
+    let mut s = start;
+    let mut last_mean = f64::INFINITY;
+    for _ in 0..ICP_ROUNDS {
+        let back = s.inverse();
+        let mut pairs: Vec<(f64, Point, Point)> = Vec::new();
+        for &p in &b.samples {
+            if let Some(q) = a.nearest(s.apply(p)) {
+                pairs.push((q.distance(s.apply(p)), p, q));
+            }
+        }
+        for &q in &a.samples {
+            if let Some(p) = b.nearest(back.apply(q)) {
+                pairs.push((q.distance(s.apply(p)), p, q));
+            }
+        }
+        pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+        pairs.truncate(pairs.len() - pairs.len() / 6);
+        // Stalled: the pairs are as near as they get.
+        let mean = pairs.iter().map(|p| p.0).sum::<f64>() / pairs.len().max(1) as f64;
+        if mean > (1.0 - ICP_STALL) * last_mean {
+            break;
+        }
+        last_mean = mean;
+        let kept: Vec<(Point, Point)> = pairs.into_iter().map(|(_, p, q)| (p, q)).collect();
+        let Some(next) = fit(&kept) else { break };
+        let next = about(&next, s.pivot);
+        let moved = (next.to - s.to).hypot() / size
+            + (next.angle - s.angle).abs()
+            + (next.scale / s.scale).ln().abs();
+        s = next;
+        if moved < ICP_TOLERANCE {
+            break;
+        }
+    }
+    s
+}
+
+/// At most this many rounds of [`icp`].
+const ICP_ROUNDS: usize = 40;
+
+/// [`icp`] stops when the similarity moves by less than this (turn in radians, plus log
+/// scale, plus move over the size).
+const ICP_TOLERANCE: f64 = 1e-6;
+
+/// [`icp`] stops when a round brings the pairs nearer by less than this share.
+const ICP_STALL: f64 = 1e-3;
+
+/// Below this intersection over union, the outlines' fit is polished on the areas
+/// (by a compass search): for shapes that are not exact copies, fitting outlines is not quite laying
+/// areas best.
+pub const POLISH_BELOW: f64 = 0.995;
+
+/// Compass search on intersection over union from `start` (with its score): turn, log scale
+/// and move, each tried both ways with the first `steps`; a step doubles (up to its first)
+/// after a move and all halve after a round without one, until the turn's step is below
+/// `min_turn`. Returns the result and the overlays it took.
+fn polish(
+    a: &Region,
+    b: &Region,
+    areas: (f64, f64),
+    start: (Similarity, f64),
+    mut steps: [f64; 4],
+    min_turn: f64,
+) -> ((Similarity, f64), usize) {
+    let (mut best, mut score) = start;
+    let first = steps;
+    let mut overlays = 0;
+    while steps[0] >= min_turn {
+        let mut moved = false;
+        for k in 0..4 {
+            for sign in [1.0, -1.0] {
+                let mut s = best;
+                let d = sign * steps[k];
+                match k {
+                    0 => s.angle += d,
+                    1 => s.scale *= d.exp(),
+                    2 => s.to.x += d,
+                    _ => s.to.y += d,
+                }
+                overlays += 1;
+                let v = iou_of(a, b, areas, &s);
+                if v > score {
+                    (best, score, moved) = (s, v, true);
+                    steps[k] = (2.0 * steps[k]).min(first[k]);
+                    break;
+                }
+            }
+        }
+        if !moved {
+            for s in &mut steps {
+                *s *= 0.5;
+            }
+        }
+    }
+    ((best, score), overlays)
+}
+
+/// Points spread on each outline for [`icp`].
+const ICP_SAMPLES: usize = 128;
 
 /// The angle in (−π, π].
 fn wrap(angle: f64) -> f64 {
@@ -249,79 +391,82 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
     if ma.area <= 0.0 || mb.area <= 0.0 {
         return None;
     }
+    let mut evaluations = 0;
     let (ca, cb) = (thinned(a, COARSE_VERTICES), thinned(b, COARSE_VERTICES));
-    let mut coarse = Scorer {
-        a: &ca,
-        b: &cb,
-        area_a: region_area(&ca),
-        area_b: region_area(&cb),
-        from: mb.centroid,
+    let coarse_areas = (region_area(&ca), region_area(&cb));
+    let scale = (ma.area / mb.area).sqrt();
+    let turn = |angle: f64| Similarity {
+        pivot: mb.centroid,
         to: ma.centroid,
-        scale: (ma.area / mb.area).sqrt(),
-        evaluations: 0,
-    };
-    let size = ma.area.sqrt();
-    let pose = |angle: f64| Pose {
         angle: wrap(angle),
-        log_scale: 0.0,
-        shift: Vec2::ZERO,
+        scale,
     };
-    let mut candidates: Vec<Pose> = (0..24).map(|k| pose(k as f64 * PI / 12.0)).collect();
+    let mut candidates: Vec<Similarity> = (0..24).map(|k| turn(k as f64 * PI / 12.0)).collect();
     if ma.elongation() > 0.05 && mb.elongation() > 0.05 {
-        let turn = ma.axis() - mb.axis();
-        candidates.extend([pose(turn), pose(turn + PI)]);
+        let axes = ma.axis() - mb.axis();
+        candidates.extend([turn(axes), turn(axes + PI)]);
     }
-    let mut scored: Vec<(Pose, f64)> = candidates
+    let mut scored: Vec<(Similarity, f64)> = candidates
         .into_iter()
-        .map(|p| {
-            let s = coarse.iou(&p);
-            (p, s)
+        .map(|c| {
+            evaluations += 1;
+            (c, iou_of(&ca, &cb, coarse_areas, &c))
         })
         .collect();
     scored.sort_by(|x, y| y.1.total_cmp(&x.1));
-    // The best few whose turns differ by more than the grid's half step.
-    let mut seeds: Vec<(Pose, f64)> = Vec::new();
-    for c in scored {
-        if seeds.len() == REFINED {
+    // The best few whose turns differ by more than the grid's half step, and that score
+    // within [`SEED_MARGIN`] of the best.
+    let top = scored.first().map_or(0.0, |s| s.1);
+    let mut seeds: Vec<Similarity> = Vec::new();
+    for (c, score) in scored {
+        if seeds.len() == REFINED || score < top - SEED_MARGIN {
             break;
         }
         if seeds
             .iter()
-            .all(|s| wrap(s.0.angle - c.0.angle).abs() > PI / 24.0)
+            .all(|s| wrap(s.angle - c.angle).abs() > PI / 24.0)
         {
             seeds.push(c);
         }
     }
-    let mut refined: Vec<(Pose, f64)> = seeds
+    let (fa, fb) = (thinned(a, FINE_VERTICES), thinned(b, FINE_VERTICES));
+    let areas = (region_area(&fa), region_area(&fb));
+    let (oa, ob) = (
+        Outline::new(&fa, ICP_SAMPLES),
+        Outline::new(&fb, ICP_SAMPLES),
+    );
+    let size = ma.area.sqrt();
+    let mut refined: Vec<(Similarity, f64)> = seeds
         .into_iter()
-        .map(|s| coarse.refine(s, size, 0.25f64.to_radians()))
+        .map(|seed| {
+            let mut s = icp(&oa, &ob, seed, size);
+            s.angle = wrap(s.angle);
+            evaluations += 1;
+            (s, iou_of(&fa, &fb, areas, &s))
+        })
         .collect();
     let best = refined.iter().map(|r| r.1).fold(0.0, f64::max);
     // Of the equally good, the smallest turn.
     refined.retain(|r| r.1 >= best - TIE);
-    let (start, _) = refined
+    let mut winner = refined
         .into_iter()
         .min_by(|x, y| x.0.angle.abs().total_cmp(&y.0.angle.abs()))?;
-    let (fa, fb) = (thinned(a, FINE_VERTICES), thinned(b, FINE_VERTICES));
-    let mut full = Scorer {
-        a: &fa,
-        b: &fb,
-        area_a: region_area(&fa),
-        area_b: region_area(&fb),
-        evaluations: coarse.evaluations,
-        ..coarse
-    };
-    let start_score = full.iou(&start);
-    let (pose, iou_aligned) = full.refine((start, start_score), size, 0.01f64.to_radians());
-    let inter = crate::overlap::boolean_area(&fa, &fb, OverlayRule::Intersect);
-    let iou_drawn = inter / (full.area_a + full.area_b - inter).max(f64::MIN_POSITIVE);
-    let mut onto_source = full.similarity(&pose);
+    if winner.1 < POLISH_BELOW {
+        let steps = [0.5f64.to_radians(), 0.005, 0.005 * size, 0.005 * size];
+        let overlays;
+        (winner, overlays) = polish(&fa, &fb, areas, winner, steps, 0.05f64.to_radians());
+        evaluations += overlays;
+    }
+    let (mut onto_source, iou_aligned) = winner;
     onto_source.angle = wrap(onto_source.angle);
+    let inter = crate::overlap::boolean_area(&fa, &fb, OverlayRule::Intersect);
+    evaluations += 1;
+    let iou_drawn = inter / (areas.0 + areas.1 - inter).max(f64::MIN_POSITIVE);
     Some(Alignment {
         onto_source,
         iou_drawn,
         iou_aligned,
-        evaluations: full.evaluations + 1,
+        evaluations,
     })
 }
 
