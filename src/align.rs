@@ -9,9 +9,10 @@
 //!    two candidate turns (axis onto axis, both ways round). Shapes whose scale-free moments
 //!    differ by more than a little ([`plausibly_similar`]) are not similar, and [`Motion::Auto`]
 //!    stops there, at the cost of two passes over the vertices.
-//! 2. Besides the axis candidates, turns every 15° (shapes with no principal axis, a plus, a
-//!    gear, have several equally good turns) are scored by intersection over union of the
-//!    regions with their vertices thinned to at most [`COARSE_VERTICES`].
+//! 2. Unless both shapes are clearly elongated ([`AXIAL`]), turns every 15° are candidates
+//!    besides the axis ones (shapes with no principal axis, a plus, a gear, have several
+//!    equally good turns); candidates are scored by intersection over union of the regions
+//!    with their vertices thinned to at most [`COARSE_VERTICES`].
 //! 3. The best [`REFINED`] candidates (within [`SEED_MARGIN`] of the best) are refined by
 //!    iterative closest points both ways between the outlines (thinned to [`FINE_VERTICES`]),
 //!    each round the least-squares similarity of the nearest pairs in closed form; each result
@@ -81,6 +82,10 @@ pub const COARSE_VERTICES: usize = 120;
 
 /// At most this many vertices in the regions the winner is refined on (all of an icon's).
 pub const FINE_VERTICES: usize = 5_000;
+
+/// Shapes both at least this elongated ([`Moments::elongation`]) have a principal axis clear
+/// enough that only the turns laying axis onto axis are candidates.
+pub const AXIAL: f64 = 0.2;
 
 /// How many of the best candidate turns are refined.
 pub const REFINED: usize = 2;
@@ -401,7 +406,14 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
         angle: wrap(angle),
         scale,
     };
-    let mut candidates: Vec<Similarity> = (0..24).map(|k| turn(k as f64 * PI / 12.0)).collect();
+    // Shapes with a clear principal axis turn axis onto axis (one way or the other); others
+    // try every 15° as well.
+    let axial = ma.elongation() > AXIAL && mb.elongation() > AXIAL;
+    let mut candidates: Vec<Similarity> = if axial {
+        Vec::new()
+    } else {
+        (0..24).map(|k| turn(k as f64 * PI / 12.0)).collect()
+    };
     if ma.elongation() > 0.05 && mb.elongation() > 0.05 {
         let axes = ma.axis() - mb.axis();
         candidates.extend([turn(axes), turn(axes + PI)]);

@@ -965,3 +965,36 @@ fn lottie_has_a_layer_a_shape_and_one_vertex_count_a_ring() {
         assert!(t.windows(2).all(|w| w[1] > w[0]), "{t:?}");
     }
 }
+
+#[test]
+fn motion_turns_similar_shapes_and_explain_says_so() {
+    let (fish, turned) = (
+        corpus("fontawesome/fish.svg"),
+        corpus("fontawesome/fish-rotated.svg"),
+    );
+    let o = succeeds(&[&fish, &turned, "-o", "-", "--explain"]);
+    let said = stderr(&o);
+    assert!(
+        said.contains("motion: the source is carried onto the destination by turn 90.00°"),
+        "{said}"
+    );
+    let off = succeeds(&[&fish, &turned, "-o", "-", "--motion", "off", "--explain"]);
+    assert!(stderr(&off).contains("motion: none (--motion off)"));
+    assert_ne!(o.stdout, off.stdout, "moving and growing write the same");
+    // Dissimilar shapes grow whatever auto decides, and explain says why.
+    let (cat, dog) = (corpus("fontawesome/cat.svg"), corpus("fontawesome/dog.svg"));
+    let auto = succeeds(&[&cat, &dog, "-o", "-", "--explain"]);
+    assert!(stderr(&auto).contains("motion: none, the shapes grow as drawn"));
+    let off = succeeds(&[&cat, &dog, "-o", "-", "--motion", "off"]);
+    assert_eq!(auto.stdout, off.stdout);
+    // Rigid lays the dog onto the cat first.
+    let rigid = succeeds(&[&cat, &dog, "-o", "-", "--motion", "rigid", "--explain"]);
+    assert!(stderr(&rigid).contains("motion: the source is carried"));
+    let o = svgmorph(&[&cat, &dog, "-o", "-", "--motion", "sideways"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("unknown motion 'sideways'"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -56,8 +56,8 @@ const ICONS: [&str; 6] = [
     "icons/ionicons/close.svg",
 ];
 
-/// Copies: turned by 90°, 180°, −45° with scale 0.6, scaled by 0.5 and by 2.5 with a turn,
-/// and moved and turned (about the viewBox's centre (c, c)).
+/// Copies: turned by 90°, 180°, −45° with scale 0.6, scaled by 0.5, by 2.5 with a turn, by 0.3
+/// and by 3 with turns, and moved and turned (about the viewBox's centre (c, c)).
 fn transforms(c: f64) -> Vec<String> {
     vec![
         format!("rotate(90 {c} {c})"),
@@ -65,6 +65,8 @@ fn transforms(c: f64) -> Vec<String> {
         format!("translate({c} {c}) rotate(-45) scale(0.6) translate(-{c} -{c})"),
         format!("translate({c} {c}) scale(0.5) translate(-{c} -{c})"),
         format!("translate({c} {c}) rotate(120) scale(2.5) translate(-{c} -{c})"),
+        format!("translate({c} {c}) rotate(200) scale(0.3) translate(-{c} -{c})"),
+        format!("translate({c} {c}) rotate(-100) scale(3) translate(-{c} -{c})"),
         format!("translate({} {}) rotate(30 {c} {c})", 0.3 * c, -0.2 * c),
     ]
 }
