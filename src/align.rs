@@ -9,7 +9,7 @@
 //!    two candidate turns (axis onto axis, both ways round). Shapes whose scale-free moments
 //!    differ by more than a little ([`plausibly_similar`]) are not similar, and [`Motion::Auto`]
 //!    stops there, at the cost of two passes over the vertices.
-//! 2. Unless both shapes are clearly elongated ([`AXIAL`]), turns every 15° are candidates
+//! 2. Unless both shapes are clearly elongated ([`AXIAL`]), turns every 5° ([`GRID`]) are candidates
 //!    besides the axis ones (shapes with no principal axis, a plus, a gear, have several
 //!    equally good turns); candidates are scored by intersection over union of the regions
 //!    with their vertices thinned to at most [`COARSE_VERTICES`].
@@ -23,11 +23,12 @@
 //! Of equally good turns (within [`TIE`] of intersection over union) the smallest is taken: a
 //! plus becomes an x by an eighth of a turn, not three.
 //!
-//! What it costs: about 30 overlays of icon-sized outlines and a few milliseconds of nearest
-//! point queries for an exact copy (2 ms for a fish turned by 90°); a near copy that needs
-//! polishing, one to two hundred more (some 20 ms for a plus into a shorter-armed x). The
-//! search works on the flattened outlines, not the resampled ones, so `--points` does not
-//! change it; `svgmorph --explain` prints the overlay count. Dissimilar shapes stop at step 1.
+//! What it costs: for an exact copy, a few overlays of icon-sized outlines and a few hundred
+//! nearest-point queries a round (0.8 ms for a fish turned by 90°); for a near copy or a round
+//! icon that needs polishing, one to two hundred overlays more (some 20 ms for a plus into a
+//! shorter-armed x). The search works on the flattened outlines, not the resampled ones, so
+//! `--points` does not change it; `svgmorph --explain` prints the overlay count. Dissimilar
+//! shapes stop at step 1 (microseconds).
 
 use crate::geometry::polygon::region_area;
 use crate::geometry::similarity::{Moments, Similarity};
@@ -78,7 +79,7 @@ pub const MOTION_GAIN: f64 = 0.5;
 pub const COINCIDE: f64 = 1e-3;
 
 /// At most this many vertices in the thinned regions that candidates are scored on.
-pub const COARSE_VERTICES: usize = 120;
+pub const COARSE_VERTICES: usize = 200;
 
 /// At most this many vertices in the regions the winner is refined on (all of an icon's).
 pub const FINE_VERTICES: usize = 5_000;
@@ -87,8 +88,12 @@ pub const FINE_VERTICES: usize = 5_000;
 /// enough that only the turns laying axis onto axis are candidates.
 pub const AXIAL: f64 = 0.2;
 
+/// How many turns, evenly spread, are candidates for shapes without a clear principal axis:
+/// every 5°, since a gear's overlap peaks within a few degrees of each tooth's alignment.
+pub const GRID: usize = 72;
+
 /// How many of the best candidate turns are refined.
-pub const REFINED: usize = 2;
+pub const REFINED: usize = 3;
 
 /// Candidates whose intersection over union (thinned) is this far below the best one's are
 /// not refined.
@@ -149,6 +154,20 @@ pub fn decide(mode: Motion, a: &Region, b: &Region) -> Option<Alignment> {
 
 /// The similarity that best lays `b` onto `a` (the largest intersection over union), or
 /// `None` if either has no area.
+///
+/// ```
+/// use svgmorph::align::align;
+/// use svgmorph::geometry::{rectangle, similarity::Similarity, Point};
+/// let bar = rectangle(0.0, 0.0, 8.0, 2.0);
+/// // The bar stood up, twice as big, somewhere else.
+/// let stood = Similarity { pivot: Point::new(4.0, 1.0), to: Point::new(30.0, 30.0),
+///     angle: std::f64::consts::FRAC_PI_2, scale: 2.0 };
+/// let found = align(&bar, &stood.region(&bar)).unwrap();
+/// assert!(found.iou_aligned > 0.999);
+/// assert!((found.onto_source.scale - 0.5).abs() < 1e-3);
+/// // Laid back onto the bar: a quarter turn one way or the other.
+/// assert!((found.onto_source.angle.abs() - std::f64::consts::FRAC_PI_2).abs() < 1e-3);
+/// ```
 pub fn align(a: &Region, b: &Region) -> Option<Alignment> {
     align_with(a, b, &Moments::of(a), &Moments::of(b))
 }
@@ -203,12 +222,13 @@ impl Outline {
         }
     }
 
-    fn nearest(&self, p: Point) -> Option<Point> {
+    /// The nearest point of the outline to `p`, and the unit normal of its edge.
+    fn nearest(&self, p: Point) -> Option<(Point, Vec2)> {
         let q = [p.x, p.y];
-        self.tree
-            .nearest_neighbor(&q)
-            .map(|l| l.nearest_point(&q))
-            .map(|n| Point::new(n[0], n[1]))
+        let l = self.tree.nearest_neighbor(&q)?;
+        let n = l.nearest_point(&q);
+        let d = Vec2::new(l.to[0] - l.from[0], l.to[1] - l.from[1]);
+        Some((Point::new(n[0], n[1]), Vec2::new(-d.y, d.x) / d.hypot()))
     }
 }
 
@@ -216,62 +236,81 @@ fn length(l: &Line<[f64; 2]>) -> f64 {
     (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1])
 }
 
-/// The similarity `q ≈ s(p)` that best fits pairs of points in the least-squares sense
-/// (Umeyama's closed form in the plane), about the pairs' mean `p`.
-fn fit(pairs: &[(Point, Point)]) -> Option<Similarity> {
-    let n = pairs.len() as f64;
-    if pairs.len() < 3 {
-        return None;
+/// The similarity `s`, about `pivot`, that best fits pairs `(p, q, n)` in the least-squares
+/// sense: `s(p) − q` along the normal `n` of the outline at `q` (point to line, which lets
+/// outlines slide along each other and converges fast), plus a tenth of it in full (point to
+/// point, which keeps a circle's turn defined). With `s(p) = to + [[a, −b], [b, a]] (p −
+/// pivot)` both are linear in `(a, b, to)`: four normal equations.
+fn fit(pairs: &[(Point, Point, Vec2)], pivot: Point) -> Option<Similarity> {
+    const POINT_WEIGHT: f64 = 0.1;
+    let mut m = [[0.0f64; 5]; 4];
+    let mut add = |row: [f64; 4], rhs: f64, w: f64| {
+        for i in 0..4 {
+            for j in 0..4 {
+                m[i][j] += w * row[i] * row[j];
+            }
+            m[i][4] += w * row[i] * rhs;
+        }
+    };
+    for &(p, q, n) in pairs {
+        let d = p - pivot;
+        add(
+            [d.x * n.x + d.y * n.y, d.x * n.y - d.y * n.x, n.x, n.y],
+            q.x * n.x + q.y * n.y,
+            1.0,
+        );
+        add([d.x, -d.y, 1.0, 0.0], q.x, POINT_WEIGHT);
+        add([d.y, d.x, 0.0, 1.0], q.y, POINT_WEIGHT);
     }
-    let (mut pm, mut qm) = (Vec2::ZERO, Vec2::ZERO);
-    for (p, q) in pairs {
-        pm += p.to_vec2();
-        qm += q.to_vec2();
+    // Gaussian elimination with partial pivoting.
+    for c in 0..4 {
+        let r = (c..4).max_by(|&i, &j| m[i][c].abs().total_cmp(&m[j][c].abs()))?;
+        m.swap(c, r);
+        if m[c][c].abs() < 1e-300 {
+            return None;
+        }
+        let pivot_row = m[c];
+        for (r, row) in m.iter_mut().enumerate() {
+            if r != c {
+                let f = row[c] / pivot_row[c];
+                for (x, p) in row.iter_mut().zip(pivot_row).skip(c) {
+                    *x -= f * p;
+                }
+            }
+        }
     }
-    let (pm, qm) = (pm / n, qm / n);
-    let (mut dot, mut cross, mut norm) = (0.0, 0.0, 0.0);
-    for (p, q) in pairs {
-        let (u, v) = (p.to_vec2() - pm, q.to_vec2() - qm);
-        dot += u.dot(v);
-        cross += u.cross(v);
-        norm += u.hypot2();
-    }
-    let scale = dot.hypot(cross) / norm;
-    (norm > 0.0 && scale.is_finite() && scale > 0.0).then(|| Similarity {
-        pivot: pm.to_point(),
-        to: qm.to_point(),
-        angle: cross.atan2(dot),
+    let x: Vec<f64> = (0..4).map(|i| m[i][4] / m[i][i]).collect();
+    let scale = x[0].hypot(x[1]);
+    (scale.is_finite() && scale > 0.0 && x[2].is_finite() && x[3].is_finite()).then(|| Similarity {
+        pivot,
+        to: Point::new(x[2], x[3]),
+        angle: x[1].atan2(x[0]),
         scale,
     })
 }
 
-/// `s` rewritten about `pivot` (the same map).
-fn about(s: &Similarity, pivot: Point) -> Similarity {
-    Similarity {
-        pivot,
-        to: s.apply(pivot),
-        ..*s
-    }
-}
-
 /// Iterative closest points, both ways: the points spread on `b`'s outline carried by the
 /// similarity are paired with their nearest points on `a`'s, and `a`'s with the nearest on
-/// `b`'s carried outline; the similarity that fits the pairs best (the farthest sixth of the
-/// pairs left out, for what does not match) is the next guess, until it stops moving.
+/// `b`'s carried outline; the similarity that fits the pairs best ([`fit`], the farthest
+/// sixth of the pairs left out, for what does not match) is the next guess, until it stops
+/// moving or the pairs stop coming nearer.
 fn icp(a: &Outline, b: &Outline, start: Similarity, size: f64) -> Similarity {
     let mut s = start;
     let mut last_mean = f64::INFINITY;
     for _ in 0..ICP_ROUNDS {
         let back = s.inverse();
-        let mut pairs: Vec<(f64, Point, Point)> = Vec::new();
+        let (sin, cos) = s.angle.sin_cos();
+        let turned = |n: Vec2| Vec2::new(cos * n.x - sin * n.y, sin * n.x + cos * n.y);
+        let mut pairs: Vec<(f64, Point, Point, Vec2)> = Vec::new();
         for &p in &b.samples {
-            if let Some(q) = a.nearest(s.apply(p)) {
-                pairs.push((q.distance(s.apply(p)), p, q));
+            let sp = s.apply(p);
+            if let Some((q, n)) = a.nearest(sp) {
+                pairs.push((q.distance(sp), p, q, n));
             }
         }
         for &q in &a.samples {
-            if let Some(p) = b.nearest(back.apply(q)) {
-                pairs.push((q.distance(s.apply(p)), p, q));
+            if let Some((p, n)) = b.nearest(back.apply(q)) {
+                pairs.push((q.distance(s.apply(p)), p, q, turned(n)));
             }
         }
         pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -282,9 +321,11 @@ fn icp(a: &Outline, b: &Outline, start: Similarity, size: f64) -> Similarity {
             break;
         }
         last_mean = mean;
-        let kept: Vec<(Point, Point)> = pairs.into_iter().map(|(_, p, q)| (p, q)).collect();
-        let Some(next) = fit(&kept) else { break };
-        let next = about(&next, s.pivot);
+        let kept: Vec<(Point, Point, Vec2)> =
+            pairs.into_iter().map(|(_, p, q, n)| (p, q, n)).collect();
+        let Some(next) = fit(&kept, s.pivot) else {
+            break;
+        };
         let moved = (next.to - s.to).hypot() / size
             + (next.angle - s.angle).abs()
             + (next.scale / s.scale).ln().abs();
@@ -304,7 +345,7 @@ const ICP_ROUNDS: usize = 40;
 const ICP_TOLERANCE: f64 = 1e-6;
 
 /// [`icp`] stops when a round brings the pairs nearer by less than this share.
-const ICP_STALL: f64 = 1e-3;
+const ICP_STALL: f64 = 1e-4;
 
 /// Below this intersection over union, the outlines' fit is polished on the areas
 /// (by a compass search): for shapes that are not exact copies, fitting outlines is not quite laying
@@ -407,12 +448,14 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
         scale,
     };
     // Shapes with a clear principal axis turn axis onto axis (one way or the other); others
-    // try every 15° as well.
+    // try every 5° as well.
     let axial = ma.elongation() > AXIAL && mb.elongation() > AXIAL;
     let mut candidates: Vec<Similarity> = if axial {
         Vec::new()
     } else {
-        (0..24).map(|k| turn(k as f64 * PI / 12.0)).collect()
+        (0..GRID)
+            .map(|k| turn(2.0 * PI * k as f64 / GRID as f64))
+            .collect()
     };
     if ma.elongation() > 0.05 && mb.elongation() > 0.05 {
         let axes = ma.axis() - mb.axis();
@@ -426,7 +469,7 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
         })
         .collect();
     scored.sort_by(|x, y| y.1.total_cmp(&x.1));
-    // The best few whose turns differ by more than the grid's half step, and that score
+    // The best few whose turns differ by more than half the grid's step, and that score
     // within [`SEED_MARGIN`] of the best.
     let top = scored.first().map_or(0.0, |s| s.1);
     let mut seeds: Vec<Similarity> = Vec::new();
@@ -436,7 +479,7 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
         }
         if seeds
             .iter()
-            .all(|s| wrap(s.angle - c.angle).abs() > PI / 24.0)
+            .all(|s| wrap(s.angle - c.angle).abs() > PI / GRID as f64)
         {
             seeds.push(c);
         }

@@ -25,6 +25,11 @@ use rayon::prelude::*;
 /// error on small details); a morph beyond it is refused.
 pub const END_TOLERANCE: f64 = 0.01;
 
+/// The share of area by which a morph that moves (see [`Motion`]) aims to keep its end
+/// frames off the inputs: it is built at a higher vertex count (up to [`MAX_REFINE`] times)
+/// while they are off by more, and refused only beyond [`END_TOLERANCE`].
+pub const MOTION_END_TOLERANCE: f64 = 0.005;
+
 /// How many times the asked vertex count a morph may be built at to keep its end frames
 /// exact (see [`Morph::with_methods`]).
 pub const MAX_REFINE: usize = 4;
@@ -203,12 +208,27 @@ impl Morph {
         let first = options.density;
         loop {
             let morph = Morph::build(&a, &b, motion, &options, &choose)?;
-            match (morph.check_ends(), options.density, first) {
-                (Ok(()), _, _) => return Ok(morph),
-                (Err(_), Density::Points(n), Density::Points(n0)) if n < MAX_REFINE * n0 => {
-                    options.density = Density::Points(2 * n);
+            // A morph that moves aims at end frames within MOTION_END_TOLERANCE, refining
+            // while it can, and is refused only beyond END_TOLERANCE.
+            let aim = match motion {
+                Some(_) => MOTION_END_TOLERANCE,
+                None => END_TOLERANCE,
+            };
+            let refinable = matches!(
+                (options.density, first),
+                (Density::Points(n), Density::Points(n0)) if n < MAX_REFINE * n0
+            );
+            match (morph.check_ends(aim), refinable) {
+                (Ok(()), _) => return Ok(morph),
+                (Err(_), true) => {
+                    if let Density::Points(n) = options.density {
+                        options.density = Density::Points(2 * n);
+                    }
                 }
-                (Err(e), _, _) => return Err(e),
+                (Err(e), false) => {
+                    morph.check_ends(END_TOLERANCE).map_err(|_| e)?;
+                    return Ok(morph);
+                }
             }
         }
     }
@@ -314,7 +334,7 @@ impl Morph {
 
     /// Refuses a morph whose end frames do not trace the inputs (beyond resampling error): a
     /// wrong animation is worse than a clear error.
-    fn check_ends(&self) -> Result<()> {
+    fn check_ends(&self, tolerance: f64) -> Result<()> {
         use crate::geometry::polygon::region_area;
         use i_overlay::core::overlay_rule::OverlayRule;
         let ends = [(0.0, &self.a, "source"), (1.0, &self.b, "destination")];
@@ -332,7 +352,7 @@ impl Morph {
             .collect();
         for (&(_, _, name), off) in ends.iter().zip(offs) {
             let Some(off) = off else { continue };
-            if off > END_TOLERANCE {
+            if off > tolerance {
                 return Err(Error::Unsupported(format!(
                     "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
                     100.0 * off

@@ -47,7 +47,8 @@ fn iou(a: &Region, b: &Region) -> f64 {
 }
 
 /// Icons from each set, with holes, several pieces and thin strokes among them.
-const ICONS: [&str; 6] = [
+const ICONS: [&str; 7] = [
+    "icons/heroicons/cog.svg",
     "fontawesome/fish.svg",
     "icons/heroicons/arrow-small-up.svg",
     "icons/heroicons/squares-plus.svg",
@@ -57,7 +58,7 @@ const ICONS: [&str; 6] = [
 ];
 
 /// Copies: turned by 90°, 180°, −45° with scale 0.6, scaled by 0.5, by 2.5 with a turn, by 0.3
-/// and by 3 with turns, and moved and turned (about the viewBox's centre (c, c)).
+/// and by 3 with turns, moved and turned twice (about the viewBox's centre (c, c)).
 fn transforms(c: f64) -> Vec<String> {
     vec![
         format!("rotate(90 {c} {c})"),
@@ -68,6 +69,12 @@ fn transforms(c: f64) -> Vec<String> {
         format!("translate({c} {c}) rotate(200) scale(0.3) translate(-{c} -{c})"),
         format!("translate({c} {c}) rotate(-100) scale(3) translate(-{c} -{c})"),
         format!("translate({} {}) rotate(30 {c} {c})", 0.3 * c, -0.2 * c),
+        // A gear's overlap peaks at every tooth: the 15° grid this once had missed the turn.
+        format!(
+            "translate({} {}) rotate(-83.7) scale(1.31) translate(-{c} -{c})",
+            0.817 * c,
+            1.1 * c
+        ),
     ]
 }
 
