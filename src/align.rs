@@ -24,7 +24,7 @@
 //! plus becomes an x by an eighth of a turn, not three.
 //!
 //! What it costs: for an exact copy, a few overlays of icon-sized outlines and a few hundred
-//! nearest-point queries a round (0.8 ms for a fish turned by 90°); for a near copy or a round
+//! nearest-point queries a round (0.6 ms for a fish turned by 90°); for a near copy or a round
 //! icon that needs polishing, one to two hundred overlays more (some 20 ms for a plus into a
 //! shorter-armed x). The search works on the flattened outlines, not the resampled ones, so
 //! `--points` does not change it; `svgmorph --explain` prints the overlay count. Dissimilar
