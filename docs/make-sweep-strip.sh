@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 before=${1:?an older svgmorph binary}
-cargo build --release --quiet --bin svgmorph --example played_strip
+cargo build --release --quiet --bin svgmorph --bin played_strip --workspace
 tmp=$(mktemp -d)
 rows=()
 i=0
@@ -17,5 +17,5 @@ while read -r a b; do
     [ -f "$tmp/$i-before.svg" ] && rows+=("$tmp/$i-before.svg")
     rows+=("$tmp/$i-after.svg")
 done < <(head -6 tests/sweep-sample.txt)
-target/release/examples/played_strip docs/sweep-before-after.png "${rows[@]}"
+target/release/played_strip docs/sweep-before-after.png "${rows[@]}"
 rm -r "$tmp"

@@ -1,6 +1,6 @@
 //! The quality guard: every growth and curled pair of the corpus, with every method, must do at
 //! least as well as `tests/quality-thresholds.json` says (today's measures with a small margin,
-//! written by `cargo run --release --example report -- --write-thresholds
+//! written by `cargo run --release -p svgmorph-tools --bin report -- --write-thresholds
 //! tests/quality-thresholds.json`). A pair listed as morphing must still morph. Growth is
 //! measured (`Motion::Off`: the two discs, the same disc moved, would slide; motion has
 //! `tests/motion.rs`).

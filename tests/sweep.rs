@@ -1,5 +1,5 @@
 //! A committed sample of the random-pair sweep (`tests/sweep-sample.txt`: 100 pairs of the
-//! icons in `tests/corpus/icons`, drawn by `cargo run --release --example sweep -- --pairs 100
+//! icons in `tests/corpus/icons`, drawn by `cargo run --release -p svgmorph-tools --bin sweep -- --pairs 100
 //! --seed 7 --write-sample tests/sweep-sample.txt FOLDERS…`), morphed with the command line's
 //! defaults and measured as a player plays the written animation.
 //!

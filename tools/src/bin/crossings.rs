@@ -1,6 +1,6 @@
 //! Prints where the outline of a morph crosses itself at morph time t.
 //!
-//! `cargo run --release --example crossings -- A.svg B.svg T`
+//! `cargo run --release -p svgmorph-tools --bin crossings -- A.svg B.svg T`
 
 use svgmorph::geometry::polygon::crossing_pairs;
 use svgmorph::{input, Morph, Options};

@@ -1,7 +1,7 @@
 //! Prints the quality measures of one morph over its keyframes, at a chosen density: for
 //! checking large inputs, where the report's corpus pairs are small.
 //!
-//! `cargo run --release --example measure -- A.svg B.svg [--points N] [--method M]
+//! `cargo run --release -p svgmorph-tools --bin measure -- A.svg B.svg [--points N] [--method M]
 //!  [--paths P] [--keyframes K] [--frames]`
 //!
 //! `--frames` prints the measures of every keyframe first.

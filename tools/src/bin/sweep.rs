@@ -2,7 +2,7 @@
 //! player plays of each written animation (rounded numbers, straight lines between keyframes,
 //! four instants per keyframe interval).
 //!
-//! `cargo run --release --example sweep -- [--pairs N] [--seed S] [--list] [--model] [--keyframes N] [--even]
+//! `cargo run --release -p svgmorph-tools --bin sweep -- [--pairs N] [--seed S] [--list] [--model] [--keyframes N] [--even]
 //!  [--method M] [--write-sample FILE] [--from-file FILE]
 //!  FOLDER...`
 //!
@@ -18,9 +18,9 @@ use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-#[path = "../tests/common/files.rs"]
+#[path = "../../../tests/common/files.rs"]
 mod files;
-#[path = "../tests/common/sweep.rs"]
+#[path = "../../../tests/common/sweep.rs"]
 mod sweep;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -3,7 +3,7 @@
 //! (4 instants per keyframe interval, as written) with the source carried by the interpolated
 //! similarity, the end errors, and the alignment's share of the time.
 //!
-//! `cargo run --release --example motion_sweep -- [--icons N] [--seed S] [--list] FOLDER...`
+//! `cargo run --release -p svgmorph-tools --bin motion_sweep -- [--icons N] [--seed S] [--list] FOLDER...`
 //!
 //! `--list` prints each copy's alignment, end errors and size.
 //!

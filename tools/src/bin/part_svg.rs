@@ -1,7 +1,7 @@
 //! Draws the parts of a morph as an SVG: C_out red, C_in blue, v_I0 green, v_I1 orange, and
 //! the side split of each chain as black dots. For looking at what the method sees.
 //!
-//! `cargo run --release --example part_svg -- A.svg B.svg OUT.svg`
+//! `cargo run --release -p svgmorph-tools --bin part_svg -- A.svg B.svg OUT.svg`
 
 use svgmorph::{distance, input, Morph, Options};
 

@@ -1,6 +1,6 @@
 //! Times the stages of one run: parse, morph, write (for finding where the time goes).
 //!
-//! `cargo run --release --example stages -- A.svg B.svg POINTS`
+//! `cargo run --release -p svgmorph-tools --bin stages -- A.svg B.svg POINTS`
 
 use std::time::Instant;
 use svgmorph::output::smil;

@@ -1,7 +1,7 @@
 //! Prints the quality measures of the corpus pairs (tests/corpus/pairs.json by default), per pair and
 //! as mean and worst per category, for each method.
 //!
-//! `cargo run --release --example report -- [CORPUS_DIR] [--method M] [--paths P] [--all]
+//! `cargo run --release -p svgmorph-tools --bin report -- [CORPUS_DIR] [--method M] [--paths P] [--all]
 //!  [--write-thresholds FILE]`
 //!
 //! Without `--method` every method is reported (auto, perimeter, projection, midpoint, depth). Without

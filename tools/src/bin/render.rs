@@ -1,6 +1,6 @@
 //! Renders any SVG file to PNG with resvg (for looking at debugging output).
 //!
-//! `cargo run --release --example render -- IN.svg OUT.png`
+//! `cargo run --release -p svgmorph-tools --bin render -- IN.svg OUT.png`
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();

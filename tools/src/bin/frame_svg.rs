@@ -1,7 +1,7 @@
 //! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey),
 //! within a window: for looking at where in-between outlines meet.
 //!
-//! `cargo run --release --example frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1] [--method M]`
+//! `cargo run --release -p svgmorph-tools --bin frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1] [--method M]`
 
 use svgmorph::{input, Morph, Options};
 

@@ -1,7 +1,7 @@
 //! Renders filmstrips of morphs at t = 0, 0.25, 0.5, 0.75, 1 into one PNG: one row per pair,
 //! or with `--methods`, one row per method for each pair (a thin grey rule between pairs).
 //!
-//! `cargo run --release --example filmstrip -- [--paths P] [--methods M,M,...] [--motion auto|off|rigid] OUT.png A.svg B.svg [A2.svg B2.svg ...]`
+//! `cargo run --release -p svgmorph-tools --bin filmstrip -- [--paths P] [--methods M,M,...] [--motion auto|off|rigid] OUT.png A.svg B.svg [A2.svg B2.svg ...]`
 //!
 //! A pair that cannot be morphed is reported and left out.
 

@@ -1,6 +1,6 @@
 //! Prints the quality measures of every keyframe of one morph.
 //!
-//! `cargo run --release --example frames -- A.svg B.svg [KEYFRAMES] [boundary|taut|auto]`
+//! `cargo run --release -p svgmorph-tools --bin frames -- A.svg B.svg [KEYFRAMES] [boundary|taut|auto]`
 
 use svgmorph::{input, Morph, Options, PathShape};
 

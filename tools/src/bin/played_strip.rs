@@ -2,7 +2,7 @@
 //! ([`svgmorph::quality::played`]), drawn at wall-clock instants 0, 0.2, 0.4, 0.6, 0.8 and 1
 //! (straight lines between keyframes, as written), one row per file, into one PNG.
 //!
-//! `cargo run --release --example played_strip -- OUT.png ANIM.svg [ANIM2.svg ...]`
+//! `cargo run --release -p svgmorph-tools --bin played_strip -- OUT.png ANIM.svg [ANIM2.svg ...]`
 
 use resvg::tiny_skia::{Color, Pixmap, Transform};
 use svgmorph::output::path_data;

@@ -4,7 +4,7 @@
 //! format, to a file. No morph of these inputs can cost less in this process; comparing its
 //! time with the real one's tells how much of the run is the morph itself.
 //!
-//! `cargo run --release --example floor -- A.svg B.svg POINTS OUT [KEYFRAMES]`
+//! `cargo run --release -p svgmorph-tools --bin floor -- A.svg B.svg POINTS OUT [KEYFRAMES]`
 
 use rayon::prelude::*;
 use svgmorph::geometry::resample::resample_chain_to;

@@ -1,7 +1,7 @@
 //! The quality measures over resvg's test files, each morphed into a disc (as
 //! `tests/robustness.rs` pairs them): shapes the corpus pairs were not tuned on.
 //!
-//! `cargo run --release --example resvg_quality -- [KEYFRAMES] [--list] [--pairs DIR]`
+//! `cargo run --release -p svgmorph-tools --bin resvg_quality -- [KEYFRAMES] [--list] [--pairs DIR]`
 //!
 //! With `--pairs DIR`, every ordered pair of the SVG files in DIR instead (for example the
 //! corpus's icon folders, far more pairs than pairs.json names). Prints how many morph, how many of those have a self-crossing keyframe, let the core
@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use svgmorph::quality::measure;
 use svgmorph::{input, Morph, Options};
 
-#[path = "../tests/common/files.rs"]
+#[path = "../../../tests/common/files.rs"]
 mod files;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -24,8 +24,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .enumerate()
         .find(|&(i, a)| !a.starts_with("--") && (i == 0 || args[i - 1] != "--pairs"))
         .map_or(Ok(10), |(_, a)| a.parse())?;
-    let root =
-        std::env::var_os("CARGO_MANIFEST_DIR").map_or_else(|| PathBuf::from("."), PathBuf::from);
+    // Run from the project's root (as `cargo run` from there is).
+    let root = std::env::current_dir()?;
     let pairs_dir = args
         .iter()
         .position(|a| a == "--pairs")
