@@ -17,12 +17,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let a = input::load(from.as_ref())?;
     let mut b = input::load(to.as_ref())?;
     let view_box = input::place(&a, &mut b);
-    let morph = Morph::with_methods(&a.region, &b.region, &Options::default(), |_, part| {
-        match part.kind {
+    let morph = Morph::with_methods(
+        &a.region,
+        &b.region,
+        &Options::default(),
+        |_, part| match part.kind {
             PartKind::Grown => Method::Depth,
             PartKind::Absorbed => Method::Perimeter,
-        }
-    })?;
+        },
+    )?;
     for (i, choice) in morph.choices.iter().enumerate() {
         println!("part {i}: area {:.1}, {}", choice.area, choice.used);
     }
