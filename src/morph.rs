@@ -164,6 +164,10 @@ pub struct Morph {
     /// The similarity that laid the destination onto the source, when the morph moves
     /// (see [`Motion`]); `rings_at` carries the frames back by its share of the inverse.
     pub motion: Option<Alignment>,
+    /// The similarity that carries the growth's frame to where the destination is drawn, at
+    /// t = 1 (the inverse of the alignment, or the offset taken back); `rings_at` applies its
+    /// share `t` of it. One mechanism for both moves.
+    carry_end: Option<Similarity>,
     /// How near an edge [`untangle`] takes a vertex of an in-between frame to be.
     reach: f64,
     /// Which vertices of each ring never move (what [`untangle`] leaves alone).
@@ -218,17 +222,19 @@ impl Morph {
                 (options.density, first),
                 (Density::Points(n), Density::Points(n0)) if n < MAX_REFINE * n0
             );
-            match (morph.check_ends(aim), refinable) {
-                (Ok(()), _) => return Ok(morph),
-                (Err(_), true) => {
+            match morph.end_error() {
+                Some((share, _)) if share > aim && refinable => {
                     if let Density::Points(n) = options.density {
                         options.density = Density::Points(2 * n);
                     }
                 }
-                (Err(e), false) => {
-                    morph.check_ends(END_TOLERANCE).map_err(|_| e)?;
-                    return Ok(morph);
+                Some((share, name)) if share > END_TOLERANCE => {
+                    return Err(Error::Unsupported(format!(
+                        "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
+                        100.0 * share
+                    )));
                 }
+                _ => return Ok(morph),
             }
         }
     }
@@ -326,15 +332,17 @@ impl Morph {
             tracks,
             offset,
             motion,
+            carry_end: carry_end(motion, offset),
             reach: UNTANGLE_REACH * spacing,
             fixed,
         };
         Ok(morph)
     }
 
-    /// Refuses a morph whose end frames do not trace the inputs (beyond resampling error): a
-    /// wrong animation is worse than a clear error.
-    fn check_ends(&self, tolerance: f64) -> Result<()> {
+    /// The end frame farthest from its input, as the share of the input's area it misses or
+    /// adds, and which end it is (`None` when neither end has an area to trace). A morph
+    /// beyond [`END_TOLERANCE`] is refused: a wrong animation is worse than a clear error.
+    fn end_error(&self) -> Option<(f64, &'static str)> {
         use crate::geometry::polygon::region_area;
         use i_overlay::core::overlay_rule::OverlayRule;
         let ends = [(0.0, &self.a, "source"), (1.0, &self.b, "destination")];
@@ -350,16 +358,16 @@ impl Morph {
                 })
             })
             .collect();
-        for (&(_, _, name), off) in ends.iter().zip(offs) {
-            let Some(off) = off else { continue };
-            if off > tolerance {
-                return Err(Error::Unsupported(format!(
-                    "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
-                    100.0 * off
-                )));
-            }
-        }
-        Ok(())
+        // The first end past the tolerance is told, as before, else the worse one.
+        let both: Vec<(f64, &'static str)> = ends
+            .iter()
+            .zip(offs)
+            .filter_map(|(&(_, _, name), off)| off.map(|o| (o, name)))
+            .collect();
+        both.iter()
+            .copied()
+            .find(|&(o, _)| o > END_TOLERANCE)
+            .or_else(|| both.iter().copied().max_by(|x, y| x.0.total_cmp(&y.0)))
     }
 
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
@@ -368,12 +376,6 @@ impl Morph {
         let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, t);
         if t > 0.0 && t < 1.0 {
             untangle(&mut rings, &self.fixed, self.reach);
-        }
-        if self.offset != Vec2::ZERO {
-            let back = -self.offset * t;
-            for p in rings.iter_mut().flatten() {
-                *p += back;
-            }
         }
         if let Some(carry) = self.carry(t) {
             for p in rings.iter_mut().flatten() {
@@ -385,31 +387,27 @@ impl Morph {
 
     /// The similarity that carries the growth's frame at morph time `t` to where the frame
     /// is shown: the share `t` of the way from the identity to the inverse of the alignment
-    /// (angle linearly, scale geometrically, pivot in a straight line). `None` when the morph
-    /// does not move, or at `t = 0`.
+    /// (angle linearly, scale geometrically, pivot in a straight line), or of the offset's
+    /// move taken back. `None` when the morph does not move, or at `t = 0`.
     pub fn carry(&self, t: f64) -> Option<Similarity> {
         let t = t.clamp(0.0, 1.0);
-        self.motion
-            .filter(|_| t > 0.0)
-            .map(|m| m.onto_source.inverse().at(t))
+        self.carry_end.filter(|_| t > 0.0).map(|c| c.at(t))
     }
 
     /// The destination where the growth meets it: laid onto the source when the morph moves,
     /// moved by the offset when the shapes were moved to overlap, as drawn otherwise.
     pub fn placed_destination(&self) -> Region {
-        match self.motion {
-            Some(m) => m.onto_source.region(&self.b),
-            None => translated(&self.b, self.offset),
+        match self.carry_end {
+            Some(c) => c.inverse().region(&self.b),
+            None => self.b.clone(),
         }
     }
 
     /// `region`, shown at morph time `t`, taken back into the growth's frame (where the core
     /// and the parts are): the inverse of what [`Morph::rings_at`] does after the growth.
     pub fn unmoved(&self, t: f64, region: &Region) -> Region {
-        let t = t.clamp(0.0, 1.0);
         match self.carry(t) {
             Some(c) => c.inverse().region(region),
-            None if self.offset != Vec2::ZERO => translated(region, self.offset * t),
             None => region.clone(),
         }
     }
@@ -417,6 +415,22 @@ impl Morph {
     /// Number of vertices of all the morphing outlines together (the same at every t).
     pub fn vertex_count(&self) -> usize {
         self.tracks.iter().map(Vec::len).sum()
+    }
+}
+
+/// The carry at t = 1 of a morph that moved the destination: the alignment undone, or the
+/// offset taken back (a translation about the origin, so that its share `t` moves every point
+/// by exactly `-offset * t`).
+fn carry_end(motion: Option<Alignment>, offset: Vec2) -> Option<Similarity> {
+    match motion {
+        Some(m) => Some(m.onto_source.inverse()),
+        None if offset != Vec2::ZERO => Some(Similarity {
+            pivot: Point::ZERO,
+            to: (-offset).to_point(),
+            angle: 0.0,
+            scale: 1.0,
+        }),
+        None => None,
     }
 }
 
