@@ -5,30 +5,10 @@
 
 mod common;
 
-use i_overlay::core::overlay_rule::OverlayRule;
-use svgmorph::geometry::polygon::region_area;
-use svgmorph::geometry::{Region, Ring};
+use common::motion::{as_region, copy_of, end_errors, iou, worst_played_iou};
 use svgmorph::output::smil::Animation;
-use svgmorph::overlap::boolean_area;
 use svgmorph::quality::played;
 use svgmorph::{Motion, Options, Scene};
-
-/// `svg` with its content wrapped in a group drawn with `transform`.
-fn copy_of(svg: &str, transform: &str) -> String {
-    let open = svg.find("<svg").expect("an <svg> element");
-    let body = open + svg[open..].find('>').expect("the <svg> tag's end") + 1;
-    let close = svg.rfind("</svg>").expect("an </svg>");
-    format!(
-        "{}<g transform=\"{transform}\">{}</g>{}",
-        &svg[..body],
-        &svg[body..close],
-        &svg[close..]
-    )
-}
-
-fn as_region(rings: &[Ring]) -> Region {
-    rings.iter().map(|r| vec![r.clone()]).collect()
-}
 
 /// A pair of pairs.json, read and placed as the command line does.
 fn scene_of(pair: &common::Pair) -> Scene {
@@ -39,11 +19,6 @@ fn scene_of(pair: &common::Pair) -> Scene {
         svgmorph::input::Scale::Fit,
     )
     .unwrap()
-}
-
-fn iou(a: &Region, b: &Region) -> f64 {
-    let inter = boolean_area(a, b, OverlayRule::Intersect);
-    inter / boolean_area(a, b, OverlayRule::Union)
 }
 
 /// Icons from each set, with holes, several pieces and thin strokes among them.
@@ -87,7 +62,7 @@ fn similar_copies_are_carried_there() {
         let c = 0.5 * scene0.view_box.height();
         for transform in transforms(c) {
             let name = format!("{icon} -> {transform}");
-            let copy = copy_of(&source, &transform);
+            let copy = copy_of(&source, &transform).unwrap();
             let scene = Scene::from_svg(&source, &copy).unwrap();
             let morphed = scene.morph(&Options::default()).unwrap();
             let (morph, _) = &morphed.layers[0];
@@ -98,31 +73,16 @@ fn similar_copies_are_carried_there() {
                 None => assert!(iou(&morph.a, &morph.b) > 0.98, "{name}: no motion"),
             }
             // End frames within 0.5 % of the inputs.
-            for (t, target) in [(0.0, &morph.a), (1.0, &morph.b)] {
-                let frame = as_region(&morph.rings_at(t));
-                let off = boolean_area(&frame, target, OverlayRule::Xor) / region_area(target);
+            for (t, off) in [0.0, 1.0].into_iter().zip(end_errors(morph)) {
                 assert!(off <= 0.005, "{name}: end at t = {t} off by {off}");
             }
             // As played: 4 instants in every keyframe interval, each against the source
             // carried by its share of the similarity.
             let anim = Animation::default_for(scene.view_box);
             let tracks = played::read(&morphed.to_smil(&anim)).unwrap();
-            let track = &tracks[0];
-            for x in track.instants(4) {
-                let (i, s) = track.interval(x);
-                let t0 = anim.easing.apply(track.key_times[i]);
-                let t = match track.key_times.get(i + 1) {
-                    Some(&k1) if s > 0.0 => t0 + (anim.easing.apply(k1) - t0) * s,
-                    _ => t0,
-                };
-                let carried = match morph.carry(t) {
-                    Some(carry) => carry.region(&morph.a),
-                    None => morph.a.clone(),
-                };
-                let v = iou(&as_region(&track.at(x)), &carried);
-                if v < worst.0 {
-                    worst = (v, format!("{name} at x = {x:.3}"));
-                }
+            let (v, x) = worst_played_iou(morph, &tracks[0], anim.easing, 4);
+            if v < worst.0 {
+                worst = (v, format!("{name} at x = {x:.3}"));
             }
         }
     }

@@ -59,6 +59,18 @@ impl Track {
         )
     }
 
+    /// The morph time shown at wall-clock instant `x`, for keyframes taken at morph time
+    /// `easing(key time)`: in between, it moves in a straight line between the keyframes'
+    /// morph times, as the player moves the vertices.
+    pub fn morph_time(&self, x: f64, easing: Easing) -> f64 {
+        let (i, s) = self.interval(x);
+        let t0 = easing.apply(self.key_times[i]);
+        match self.key_times.get(i + 1) {
+            Some(&k1) if s > 0.0 => t0 + (easing.apply(k1) - t0) * s,
+            _ => t0,
+        }
+    }
+
     /// `per_interval` evenly spaced instants of every keyframe interval (its start included),
     /// and the last keyframe's.
     pub fn instants(&self, per_interval: usize) -> Vec<f64> {
@@ -219,12 +231,7 @@ pub fn measure_tracks(
                 .par_iter()
                 .enumerate()
                 .map(|(k, &x)| {
-                    let (i, s) = track.interval(x);
-                    let t0 = easing.apply(track.key_times[i]);
-                    let t = match track.key_times.get(i + 1) {
-                        Some(&k1) if s > 0.0 => t0 + (easing.apply(k1) - t0) * s,
-                        _ => t0,
-                    };
+                    let t = track.morph_time(x, easing);
                     let end = match k {
                         0 => End::Source,
                         k if k == last => End::Destination,

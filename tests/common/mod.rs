@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod files;
+pub mod motion;
 
 use std::path::PathBuf;
 use svgmorph::{input, Morph, Options};

@@ -11,36 +11,15 @@
 //! log-uniformly from [0.3, 3] and moved by up to a third of the viewBox, about the viewBox's
 //! centre.
 
-use i_overlay::core::overlay_rule::OverlayRule;
+#[path = "../../../tests/common/motion.rs"]
+mod motion;
+
+use motion::{copy_of, end_errors, iou, worst_played_iou};
 use std::path::PathBuf;
 use std::time::Instant;
-use svgmorph::geometry::polygon::region_area;
-use svgmorph::geometry::{Region, Ring};
 use svgmorph::output::smil::Animation;
-use svgmorph::overlap::boolean_area;
 use svgmorph::quality::played;
 use svgmorph::{Options, Scene};
-
-fn copy_of(svg: &str, transform: &str) -> Option<String> {
-    let open = svg.find("<svg")?;
-    let body = open + svg[open..].find('>')? + 1;
-    let close = svg.rfind("</svg>")?;
-    Some(format!(
-        "{}<g transform=\"{transform}\">{}</g>{}",
-        &svg[..body],
-        &svg[body..close],
-        &svg[close..]
-    ))
-}
-
-fn as_region(rings: &[Ring]) -> Region {
-    rings.iter().map(|r| vec![r.clone()]).collect()
-}
-
-fn iou(a: &Region, b: &Region) -> f64 {
-    let inter = boolean_area(a, b, OverlayRule::Intersect);
-    inter / boolean_area(a, b, OverlayRule::Union)
-}
 
 /// A small seeded generator (splitmix64).
 struct Rng(u64);
@@ -129,12 +108,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 println!("grew: {name} (as drawn IoU {:.4})", iou(&morph.a, &morph.b));
             }
         }
-        let mut ends = [0.0; 2];
-        for (k, (t, target)) in [(0.0, &morph.a), (1.0, &morph.b)].into_iter().enumerate() {
-            let frame = as_region(&morph.rings_at(t));
-            ends[k] = boolean_area(&frame, target, OverlayRule::Xor) / region_area(target);
-            worst_end = worst_end.max(ends[k]);
-        }
+        let ends = end_errors(morph);
+        worst_end = worst_end.max(ends[0]).max(ends[1]);
         if verbose {
             let m = morph.motion;
             println!(
@@ -149,21 +124,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let anim = Animation::default_for(scene.view_box);
         let tracks = played::read(&morphed.to_smil(&anim))?;
-        let track = &tracks[0];
-        let mut worst: f64 = 1.0;
-        for x in track.instants(4) {
-            let (i, s) = track.interval(x);
-            let t0 = anim.easing.apply(track.key_times[i]);
-            let t = match track.key_times.get(i + 1) {
-                Some(&k1) if s > 0.0 => t0 + (anim.easing.apply(k1) - t0) * s,
-                _ => t0,
-            };
-            let carried = match morph.carry(t) {
-                Some(carry) => carry.region(&morph.a),
-                None => morph.a.clone(),
-            };
-            worst = worst.min(iou(&as_region(&track.at(x)), &carried));
-        }
+        let (worst, _) = worst_played_iou(morph, &tracks[0], anim.easing, 4);
         worst_ious.push((worst, name));
     }
     worst_ious.sort_by(|a, b| a.0.total_cmp(&b.0));
