@@ -961,7 +961,9 @@ fn lottie_has_a_layer_a_shape_and_one_vertex_count_a_ring() {
             "{counts:?}"
         );
         let t: Vec<f64> = keys.iter().map(|k| k["t"].as_f64().unwrap()).collect();
-        assert_eq!((t[0], t[n - 1]), (0.0, 45.0));
+        // A player that does not loop stops on the composition's last frame, op − 1: the
+        // destination is there.
+        assert_eq!((t[0], t[n - 1]), (0.0, 44.0));
         assert!(t.windows(2).all(|w| w[1] > w[0]), "{t:?}");
     }
 }

@@ -8,7 +8,9 @@
 //! diagonal), the easing being in where the keyframes are, as in the SMIL file. Where the
 //! morph jumps (two keyframes at one instant) the first is put 0.001 frame earlier.
 //!
-//! The composition is the viewBox scaled so that its longer side is 512 pixels.
+//! The composition is the viewBox scaled so that its longer side is 512 pixels. It lasts the
+//! duration, frames 0 to `op` (exclusive); the destination is on frame `op` − 1, the last a
+//! player shows (lottie-web stops there when it does not loop).
 
 use super::smil::{fill_at, keyframes, Animation, Layer, Repeat};
 use crate::geometry::Ring;
@@ -41,8 +43,11 @@ pub fn lottie(layers: &[Layer], view_box: Rect, anim: &Animation, fps: f64) -> V
         (view_box.width() * k).round().max(1.0),
         (view_box.height() * k).round().max(1.0),
     );
-    let frames = (anim.duration * fps).max(1.0);
-    let at = times(&keys.times, frames);
+    // The composition lasts the duration (frames 0 to `frames`, exclusive). A player that
+    // does not loop stops on frame `frames` − 1 (lottie-web), so that frame is the
+    // destination: the morph runs from frame 0 to it.
+    let frames = (anim.duration * fps).max(2.0);
+    let at = times(&keys.times, frames - 1.0);
     let place = |ring: &Ring| -> Value {
         let v: Vec<Value> = ring
             .iter()
