@@ -110,7 +110,9 @@ scrub.oninput = () => {{
   playing = false;
   play.textContent = 'Play';
   const x = scrub.value / 1000;
-  animations().forEach(a => {{ a.pause(); a.currentTime = x * duration; }});
+  // The very end of the last play: at the duration itself a looping animation has begun its
+  // next play and would show the first keyframe.
+  animations().forEach(a => {{ a.pause(); a.currentTime = Math.min(x, 0.999999) * duration; }});
   show(x);
 }};
 loop.onchange = () => animations().forEach(a => {{

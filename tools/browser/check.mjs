@@ -1,7 +1,8 @@
 // Plays svgmorph's outputs in headless Chromium and compares what the browser shows with
 // svgmorph's own frames (rendered with resvg from the morph itself):
 //   - the Lottie file (`-o anim.json`) in lottie-web's SVG renderer, at the frame of each instant;
-//   - the HTML preview (`-o preview.html`), its slider moved to each instant;
+//   - the HTML preview (`-o preview.html`), its slider moved to each instant (and its play,
+//     pause and loop controls tried);
 //   - the animated SVG (`-o anim.svg`), paused and set to each instant (SMIL).
 // For every instant it prints the intersection over union of the pixels each image inks
 // (darker than half-way to white), and fails when any is under the threshold.
@@ -132,8 +133,45 @@ await compare('lottie', async (x) => {
   return page.screenshot({ clip: box });
 });
 
-// The HTML preview, its slider moved.
+// The HTML preview: it plays on load, Pause stops it, Play goes on, and loop repeats it
+// without end; then its slider is moved.
 await page.goto(pathToFileURL(join(out, 'preview.html')).href);
+const controls = [];
+const now = () => page.evaluate(() => {
+  const a = document.querySelector('.morph path').getAnimations()[0];
+  return {
+    time: Number(a.currentTime),
+    state: a.playState,
+    iterations: a.effect.getTiming().iterations,
+    label: document.getElementById('frame').textContent,
+    scrub: Number(document.getElementById('scrub').value),
+  };
+});
+await page.waitForTimeout(400);
+const playing = await now();
+controls.push(['plays on load', playing.state === 'running' && playing.time > 100 && playing.scrub > 0]);
+await page.click('#play');
+// (A pause takes effect on the next frame.)
+await page.waitForTimeout(100);
+const paused = await now();
+await page.waitForTimeout(300);
+const still = await now();
+controls.push([
+  'Pause stops it',
+  paused.state === 'paused' && Math.abs(still.time - paused.time) < 1 && paused.time < playing.time + 400,
+]);
+await page.click('#play');
+await page.waitForTimeout(300);
+const resumed = await now();
+controls.push(['Play goes on', resumed.state === 'running' && resumed.time > still.time]);
+await page.click('#loop');
+const looped = await now();
+controls.push(['loop repeats without end', looped.iterations === Infinity]);
+await page.click('#play');
+for (const [what, ok] of controls) {
+  console.log(`html controls: ${what}: ${ok ? 'yes' : 'NO'}`);
+  if (!ok) results.push({ kind: `html controls (${what})`, frame: 0, score: 0 });
+}
 const morphBox = await page.locator('svg.morph').boundingBox();
 await compare('html', async (x) => {
   await page.evaluate((x) => {
