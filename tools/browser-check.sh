@@ -17,12 +17,15 @@ pairs=(
     "$corpus/fontawesome/heart.svg $corpus/fontawesome/heart-pulse.svg"
     "$corpus/fontawesome/sun.svg $corpus/fontawesome/moon.svg"
     "$corpus/phosphor/circle-fill.svg $corpus/phosphor/spiral-fill.svg"
+    # Two shapes each, paired in order: layers, colours, opacity and a hole.
+    "examples/layers-from.svg examples/layers-to.svg -- --pair order"
 )
 status=0
 for pair in "${pairs[@]}"; do
-    read -r from to <<< "$pair"
+    read -r from to options <<< "$pair"
     name="$(basename "$from" .svg)-$(basename "$to" .svg)"
-    echo "== $from -> $to"
-    node tools/browser/check.mjs "$bin" "$from" "$to" "$out/$name" || status=1
+    echo "== $from -> $to ${options#-- }"
+    # shellcheck disable=SC2086 # the options are words
+    node tools/browser/check.mjs "$bin" "$from" "$to" "$out/$name" $options || status=1
 done
 exit $status

@@ -5,9 +5,11 @@
 //     pause and loop controls tried);
 //   - the animated SVG (`-o anim.svg`), paused and set to each instant (SMIL).
 // For every instant it prints the intersection over union of the pixels each image inks
-// (darker than half-way to white), and fails when any is under the threshold.
+// (darker than half-way to white) and how far their colours differ where both ink (the mean
+// of 0-255 channels over white), and fails when an IoU is under the threshold or a colour
+// is off by more than 12.
 //
-//   node tools/browser/check.mjs SVGMORPH FROM.svg TO.svg OUTDIR [--min IOU]
+//   node tools/browser/check.mjs SVGMORPH FROM.svg TO.svg OUTDIR [--min IOU] [-- OPTIONS...]
 //
 // Needs Chromium (/usr/bin/chromium, or $CHROMIUM) and `npm ci` in tools/browser.
 import { execFileSync } from 'node:child_process';
@@ -18,7 +20,11 @@ import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
-const args = process.argv.slice(2);
+const all = process.argv.slice(2);
+const dashes = all.indexOf('--');
+const args = dashes < 0 ? all : all.slice(0, dashes);
+// Options after `--` go to every svgmorph run (for example `--pair order`).
+const extra = dashes < 0 ? [] : all.slice(dashes + 1);
 const flag = (name, fallback) => {
   const i = args.indexOf(name);
   if (i < 0) return fallback;
@@ -28,7 +34,9 @@ const flag = (name, fallback) => {
 };
 const minIou = Number(flag('--min', '0.97'));
 if (args.length !== 4) {
-  console.error('usage: node tools/browser/check.mjs SVGMORPH FROM.svg TO.svg OUTDIR [--min IOU]');
+  console.error(
+    'usage: node tools/browser/check.mjs SVGMORPH FROM.svg TO.svg OUTDIR [--min IOU] [-- OPTIONS...]'
+  );
   process.exit(2);
 }
 const [bin, from, to, outArg] = args;
@@ -38,7 +46,8 @@ mkdirSync(out, { recursive: true });
 // svgmorph's outputs, and its own frames at the same settings (60 keyframes, 2 s, 60 fps).
 const SIZE = 256;
 const KEYFRAMES = 60;
-const run = (...more) => execFileSync(bin, [from, to, '-q', ...more], { stdio: 'inherit' });
+const run = (...more) =>
+  execFileSync(bin, [from, to, '-q', ...extra, ...more], { stdio: 'inherit' });
 run('-o', join(out, 'anim.json'));
 run('-o', join(out, 'preview.html'));
 run('-o', join(out, 'anim.svg'));
@@ -83,9 +92,25 @@ function iou(a, b) {
   }
   return either === 0 ? 1 : both / either;
 }
-const own = picked.map((i) =>
-  ink(PNG.sync.read(readFileSync(join(out, 'frames', `frame-${String(i).padStart(4, '0')}.png`))))
+// The mean difference of colour (0 to 255 a channel, over white) where both images ink.
+function colourGap(a, b, ma, mb) {
+  let sum = 0;
+  let count = 0;
+  for (let i = 0; i < ma.length; i++) {
+    if (!inside(i) || !(ma[i] & mb[i])) continue;
+    for (let c = 0; c < 3; c++) {
+      const over = (png, k) => png.data[4 * k + c] * (png.data[4 * k + 3] / 255) + 255 * (1 - png.data[4 * k + 3] / 255);
+      sum += Math.abs(over(a, i) - over(b, i));
+    }
+    count += 3;
+  }
+  return count === 0 ? 0 : sum / count;
+}
+const MAX_COLOUR_GAP = 12;
+const ownPng = picked.map((i) =>
+  PNG.sync.read(readFileSync(join(out, 'frames', `frame-${String(i).padStart(4, '0')}.png`)))
 );
+const own = ownPng.map(ink);
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -101,9 +126,14 @@ async function compare(kind, shoot) {
     const x = i / (KEYFRAMES - 1);
     const shot = await shoot(x);
     writeFileSync(join(out, `${kind}-${String(i).padStart(4, '0')}.png`), shot);
-    const score = iou(ink(PNG.sync.read(shot)), own[k]);
-    results.push({ kind, frame: i, score });
-    console.log(`${kind} frame ${i} (wall time ${x.toFixed(3)}): IoU ${score.toFixed(4)}`);
+    const png = PNG.sync.read(shot);
+    const mask = ink(png);
+    const score = iou(mask, own[k]);
+    const gap = colourGap(png, ownPng[k], mask, own[k]);
+    results.push({ kind, frame: i, score: gap > MAX_COLOUR_GAP ? 0 : score });
+    console.log(
+      `${kind} frame ${i} (wall time ${x.toFixed(3)}): IoU ${score.toFixed(4)}, colour off by ${gap.toFixed(1)}`
+    );
   }
 }
 const box = { x: 0, y: 0, width: SIZE, height: SIZE };
