@@ -134,3 +134,26 @@ fn a_shape_morphs_from_and_to_nothing() {
         assert!(area(0.5) > 0.0 && area(0.5) < 100.0);
     }
 }
+
+#[test]
+fn a_hole_shrinks_onto_a_smaller_hole_inside_it() {
+    // A square with a large square hole into an overlapping square with a small round hole
+    // inside the first one's: the grown part fills the core's hole round a hole of its own,
+    // and must leave that hole open at the end (as an island it was filled there).
+    let a = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
+        <path fill-rule="evenodd" d="M2 2h18v18h-18z M7 7h8v8h-8z"/></svg>"#;
+    let b = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
+        <path fill-rule="evenodd" d="M4 3h18v18h-18z M11 12.5a1.5 1.5 0 1 0 0 .01z"/></svg>"#;
+    let morphed = svgmorph::Scene::from_svg(a, b)
+        .and_then(|s| s.morph(&Options::default().with_motion(svgmorph::Motion::Off)))
+        .expect("morphs");
+    let m = &morphed.layers[0].0;
+    let s = summarize(m, &frames_at(m, &[0.0, 0.25, 0.5, 0.75, 1.0]));
+    assert!(s.constant_structure);
+    assert!(
+        s.start_error < 0.002 && s.end_error < 0.002,
+        "ends off by {} and {}",
+        s.start_error,
+        s.end_error
+    );
+}

@@ -313,9 +313,17 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             let o = &shape[0];
             let outer_is_ring = o.len() == ring.len() && edge_keys(o).all(|e| edges.contains(&e));
             used[i] += 1;
-            if outer_is_ring {
-                // A part that fills a hole of the core: its outline is this whole ring, and its
-                // own holes (if any) are joined to it by slits.
+            if outer_is_ring && shape.len() > 1 {
+                // A part that fills a hole of the core round a hole of its own (a dot inside a
+                // larger hole): it grows from the whole core ring in to its hole, or sinks
+                // from its hole out to the ring, opened along the shortest slit between them.
+                // (As an island its hole would be filled at the end where it is whole.)
+                let (part, mut run) = slit_part(ring, &shape[1], &shape[2..], kind);
+                layout.parts.push(part);
+                run.border = Border::Part(layout.parts.len() - 1);
+                layout.rings.push(Outline::Core(vec![run]));
+            } else if outer_is_ring {
+                // A part that fills a hole of the core: its outline is this whole ring.
                 let present_at_start = kind == PartKind::Grown;
                 let mut chain = (*ring).clone();
                 chain.push(ring[0]);
