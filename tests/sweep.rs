@@ -4,8 +4,7 @@
 //! defaults and measured as a player plays the written animation.
 //!
 //! The limits are of two kinds: targets the morph meets (end error, outside A ∪ B, fold area,
-//! core coverage at least 0.99 in 99 % of pairs and 0.97 in all, every pair that overlaps
-//! morphs or fails with a message), and guards at today's level with a small margin for those
+//! core coverage at least 0.99 in 99 % of pairs and 0.97 in all, every pair morphs), and guards at today's level with a small margin for those
 //! it does not meet yet (proper crossings, growth steps back, perimeter excess), so that a
 //! change that makes what is played worse fails.
 
@@ -60,8 +59,10 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
         }
     };
     // Targets met.
+    // Every pair of the sample overlaps, and every one morphs: the end-frame guard refuses
+    // none.
     check(
-        morphed.len() >= 99,
+        morphed.len() == 100,
         format!("{} of 100 morph", morphed.len()),
     );
     let worst_end = morphed
@@ -111,4 +112,23 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
         format!("perimeter excess, worst {}", excess[excess.len() - 1]),
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_last_refusal_of_the_icon_sweep_morphs() {
+    // Tabler's badge round a trapezoid hole into a die round a dot inside that hole: the part
+    // that fills the hole round the dot was an island that filled the dot at the start (source
+    // off by 2.9 %, refused); it grows from the hole's outline in to the dot.
+    let o = sweep::run(
+        &common::data("tests/corpus/icons/tabler/brand-bitbucket.svg"),
+        &common::data("tests/corpus/icons/tabler/dice-1.svg"),
+    );
+    let m = o.played.as_ref().expect("morphs");
+    assert!(
+        m.start_error.max(m.end_error) < 0.002,
+        "ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }

@@ -1,6 +1,6 @@
 //! Random pairs of SVG files morphed as the command line does by default, and what a player
-//! plays of each measured: shared by `tests/sweep.rs` and the `sweep` tool, `tools/src/bin/sweep.rs` (which include
-//! this file by path).
+//! plays of each measured: shared by `tests/sweep.rs` and the `sweep` tool
+//! (`tools/src/bin/sweep.rs`), which include this file by path.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
