@@ -2,12 +2,12 @@
 //!
 //! `auto` builds every candidate for a part — Depth (a front at one depth inside the part),
 //! Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
-//! test, and Midpoint — and keeps the one with the
-//! lowest [`score`]: the part's moving stretch (what is drawn of it, its hairline crossings
-//! untangled as the morph's frames are) is sampled at ten instants, and where Perimeter's front
-//! passes v_I, and each crossing counts one, while the largest share of the part's area that
-//! the outline leaves (a bite into the core or a bulge out of A ∪ B) and the largest step
-//! backwards of its growth count ten times their size. Ties go to the earlier candidate in that
+//! test, and Midpoint — and keeps the one with the lowest [`score`]: the part's moving
+//! stretch (what is drawn of it, its hairline crossings untangled as the morph's frames are)
+//! is sampled at ten instants and where Perimeter's front passes v_I, and each crossing counts
+//! one, while the largest share of the part's area that the outline leaves (a bite into the
+//! core or a bulge out of A ∪ B) and the largest step backwards of its growth, measured at
+//! forty more instants between the ten as well, count ten times their size. Ties go to the earlier candidate in that
 //! order, so the choice is deterministic.
 
 use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
@@ -171,12 +171,13 @@ fn thin(ring: &[Point]) -> Vec<Point> {
 /// that tangled cannot save it, and overlaying it would cost time quadratic in its size.
 const TANGLED: usize = 100;
 
-/// The instants of the part's own progress u a candidate is scored at: ten spread evenly, and
-/// the moment Perimeter's front passes v_I with the moment after it. There every vertex still
-/// on its way to C_in waits at v_I, and the outline runs straight across from v_I0 to v_I1: a
-/// part attached round a whole ring of the core (v_I0 = v_I1) leaves that ring bare then,
-/// briefly enough to fall between the ten.
-fn score_instants(levels: &[f64]) -> Vec<f64> {
+/// The instants of the part's own progress u a candidate is scored at, each with whether its
+/// crossings count: ten spread evenly, whose crossings count, forty more between them for the
+/// areas only ([`even_instants`]), and the moment Perimeter's front passes v_I with the moment
+/// after it. There every vertex still on its way to C_in waits at v_I, and the outline runs
+/// straight across from v_I0 to v_I1: a part attached round a whole ring of the core (v_I0 =
+/// v_I1) leaves that ring bare then, briefly enough to fall between the ten.
+fn score_instants(levels: &[f64]) -> Vec<(f64, bool)> {
     let mut us = even_instants();
     let top = levels.iter().copied().fold(0.0f64, f64::max);
     let bottom = levels.iter().copied().fold(0.0f64, f64::min);
@@ -185,9 +186,10 @@ fn score_instants(levels: &[f64]) -> Vec<f64> {
         us.extend(
             [at, (at + 0.01).min(1.0)]
                 .into_iter()
-                .filter(|&u| u > 0.0 && u < 1.0),
+                .filter(|&u| u > 0.0 && u < 1.0)
+                .map(|u| (u, true)),
         );
-        us.sort_by(f64::total_cmp);
+        us.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
     us
 }
@@ -198,13 +200,31 @@ pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     score_at(paths, part, bound, &even_instants())
 }
 
-/// Ten instants of the part's progress, in the middle of ten equal steps.
-fn even_instants() -> Vec<f64> {
-    (0..10).map(|s| 0.05 + 0.1 * s as f64).collect()
+/// Instants between the ten whose crossings count at which only the areas are measured (the
+/// largest bite into the core or bulge, the largest step back), in every interval of the
+/// ten: a front that runs straight across the core, or steps back, for a few thousandths of
+/// the morph (a grown ring round a piece of core, its Perimeter front passing v_I) falls
+/// between the ten. Crossings are counted at the ten alone, so that their weight against the
+/// areas stays as it was.
+const AREA_INSTANTS: usize = 4;
+
+/// Ten instants of the part's progress in the middle of ten equal steps, whose crossings
+/// count, and [`AREA_INSTANTS`] more in each step for the areas alone, increasing.
+fn even_instants() -> Vec<(f64, bool)> {
+    let per = AREA_INSTANTS + 1;
+    let fine = 10 * per;
+    let mut us: Vec<(f64, bool)> = (0..10).map(|s| (0.05 + 0.1 * s as f64, true)).collect();
+    us.extend(
+        (0..fine)
+            .filter(|s| s % per != per / 2)
+            .map(|s| ((s as f64 + 0.5) / fine as f64, false)),
+    );
+    us.sort_by(|a, b| a.0.total_cmp(&b.0));
+    us
 }
 
 /// [`score_below`] at the given instants of the part's progress (increasing).
-fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64 {
+fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[(f64, bool)]) -> f64 {
     let outline = part_ring(part);
     let area = signed_area(&outline).abs().max(1e-12);
     let region = vec![vec![thin(&outline)]];
@@ -219,7 +239,7 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
     let mut cross = 0usize;
     let (mut worst_out, mut worst_back) = (0.0f64, 0.0f64);
     let mut last: Option<f64> = None;
-    for &u in instants {
+    for &(u, counted) in instants {
         let t = match paths.kind {
             PartKind::Absorbed => u,
             PartKind::Grown => 1.0 - u,
@@ -241,7 +261,9 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[f64]) -> f64
         // front that dips into the core (or bulges out) shows in the areas below; counting
         // crossings with C_in too would count every vertex that slides along C_in and cuts
         // one of its corners, which at fine spacing is most of them.
-        cross += open_crossings_up_to(&ring[..moving], TANGLED + 1);
+        if counted {
+            cross += open_crossings_up_to(&ring[..moving], TANGLED + 1);
+        }
 
         if cross as f64 >= bound - TIE || cross > TANGLED {
             return cross as f64 + 10.0 * worst_out + 10.0 * worst_back;
