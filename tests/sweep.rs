@@ -4,9 +4,10 @@
 //! defaults and measured as a player plays the written animation.
 //!
 //! The limits are of two kinds: targets the morph meets (end error, outside A ∪ B, fold area,
-//! core coverage at least 0.99 in 99 % of pairs and 0.97 in all, every pair morphs), and guards at today's level with a small margin for those
-//! it does not meet yet (proper crossings, growth steps back, perimeter excess), so that a
-//! change that makes what is played worse fails.
+//! core coverage at least 0.99 in 99 % of pairs and 0.97 in all, monotone growth in 99 %,
+//! every pair morphs), and guards at today's level with a small margin for those it does not
+//! meet yet (proper crossings, perimeter excess), so that a change that makes what is played
+//! worse fails.
 
 mod common;
 
@@ -87,16 +88,17 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
         .map(|m| m.min_core_coverage)
         .fold(1.0, f64::min);
     check(worst_core >= 0.97, format!("core coverage {worst_core}"));
+    // Monotone growth (no step back over 0.1 % of the area) in 99 % of pairs.
+    let back = count(&|m| m.max_regression > 0.001);
+    check(
+        share(back) <= 0.01,
+        format!("{back} pairs with a growth step back over 0.1 %"),
+    );
     // Guards at today's level.
     let crossing = count(&|m| m.proper_crossing_frames > 0);
     check(
         share(crossing) <= 0.08,
         format!("{crossing} pairs with a proper crossing"),
-    );
-    let back = count(&|m| m.max_regression > 0.001);
-    check(
-        share(back) <= 0.03,
-        format!("{back} pairs with a growth step back over 0.1 %"),
     );
     let mut excess: Vec<f64> = morphed.iter().map(|m| m.max_perimeter_excess).collect();
     excess.sort_by(f64::total_cmp);
@@ -131,4 +133,18 @@ fn the_last_refusal_of_the_icon_sweep_morphs() {
         m.end_error
     );
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+}
+
+#[test]
+fn a_front_that_crosses_the_core_briefly_loses_the_choice() {
+    // Remix's skip-down into Tabler's layout-bottombar-collapse: the box frame grows round
+    // the bar; on boundary paths its outline ran straight across the bar for three
+    // thousandths of the morph, between the ten instants auto scored (core 0.62 as played).
+    let o = sweep::run(
+        &common::data("tests/corpus/icons/remixicon/skip-down-fill.svg"),
+        &common::data("tests/corpus/icons/tabler/layout-bottombar-collapse.svg"),
+    );
+    let m = o.played.as_ref().expect("morphs");
+    assert!(m.min_core_coverage >= 0.97, "core {}", m.min_core_coverage);
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }
