@@ -116,16 +116,21 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// What a player plays of one pair of `tests/corpus/icons` (folder/file.svg each), written
+/// with the command line's defaults; the pair must morph.
+fn played_icons(a: &str, b: &str) -> svgmorph::quality::Measures {
+    let icon = |f: &str| common::data(&format!("tests/corpus/icons/{f}"));
+    sweep::run(&icon(a), &icon(b))
+        .played
+        .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"))
+}
+
 #[test]
 fn the_last_refusal_of_the_icon_sweep_morphs() {
     // Tabler's badge round a trapezoid hole into a die round a dot inside that hole: the part
     // that fills the hole round the dot was an island that filled the dot at the start (source
     // off by 2.9 %, refused); it grows from the hole's outline in to the dot.
-    let o = sweep::run(
-        &common::data("tests/corpus/icons/tabler/brand-bitbucket.svg"),
-        &common::data("tests/corpus/icons/tabler/dice-1.svg"),
-    );
-    let m = o.played.as_ref().expect("morphs");
+    let m = played_icons("tabler/brand-bitbucket.svg", "tabler/dice-1.svg");
     assert!(
         m.start_error.max(m.end_error) < 0.002,
         "ends off by {} and {}",
@@ -140,11 +145,10 @@ fn a_front_that_crosses_the_core_briefly_loses_the_choice() {
     // Remix's skip-down into Tabler's layout-bottombar-collapse: the box frame grows round
     // the bar; on boundary paths its outline ran straight across the bar for three
     // thousandths of the morph, between the ten instants auto scored (core 0.62 as played).
-    let o = sweep::run(
-        &common::data("tests/corpus/icons/remixicon/skip-down-fill.svg"),
-        &common::data("tests/corpus/icons/tabler/layout-bottombar-collapse.svg"),
+    let m = played_icons(
+        "remixicon/skip-down-fill.svg",
+        "tabler/layout-bottombar-collapse.svg",
     );
-    let m = o.played.as_ref().expect("morphs");
     assert!(m.min_core_coverage >= 0.97, "core {}", m.min_core_coverage);
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }
