@@ -64,7 +64,7 @@ fn spiral_pair() -> (Region, Region) {
     let mut band = arm(0.0);
     band.extend(arm(3.0).into_iter().rev());
     let a = vec![vec![ring(720, |_| 40.0)]];
-    let b = svgmorph::overlap::boolean(
+    let b = svgmorph::geometry::boolean::boolean(
         &a,
         &vec![vec![band]],
         i_overlay::core::overlay_rule::OverlayRule::Union,

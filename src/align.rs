@@ -174,7 +174,7 @@ pub fn align(a: &Region, b: &Region) -> Option<Alignment> {
 
 /// Intersection over union of `a` and `b` carried by `s`, given their areas.
 fn iou_of(a: &Region, b: &Region, areas: (f64, f64), s: &Similarity) -> f64 {
-    let inter = crate::overlap::boolean_area(a, &s.region(b), OverlayRule::Intersect);
+    let inter = crate::geometry::boolean::boolean_area(a, &s.region(b), OverlayRule::Intersect);
     let union = areas.0 + s.scale * s.scale * areas.1 - inter;
     if union > 0.0 {
         inter / union
@@ -514,7 +514,7 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
     }
     let (mut onto_source, iou_aligned) = winner;
     onto_source.angle = wrap(onto_source.angle);
-    let inter = crate::overlap::boolean_area(&fa, &fb, OverlayRule::Intersect);
+    let inter = crate::geometry::boolean::boolean_area(&fa, &fb, OverlayRule::Intersect);
     evaluations += 1;
     let iou_drawn = inter / (areas.0 + areas.1 - inter).max(f64::MIN_POSITIVE);
     Some(Alignment {

@@ -11,6 +11,7 @@
 use crate::chains::Part;
 use crate::geometry::geodesic::Triangulation;
 use crate::geometry::Point;
+use crate::resample::{self, Sampling};
 
 /// The paper's topological distances: `(d on C_out, d on C_in)`, each indexed like its chain.
 pub fn topological_distances(part: &Part) -> (Vec<i64>, Vec<i64>) {
@@ -18,6 +19,33 @@ pub fn topological_distances(part: &Part) -> (Vec<i64>, Vec<i64>) {
         (0..len).map(|k| sign * k.min(len - 1 - k) as i64).collect()
     };
     (d(part.c_out.len(), 1), d(part.c_in.len(), -1))
+}
+
+/// Resamples a part (given as flattened chains) and splits it into its two sides, each side of
+/// C_out and C_in resampled to the same number of vertices where that can be done
+/// ([`resample::equal_sides`]). The split is found by [`split_by_geodesic`] on a provisional
+/// resampling at plain spacing and moved to the nearest flattened vertex. Parts whose split
+/// leaves a side empty, or whose sides cannot be equalized, keep the provisional resampling
+/// and the paper's count rules.
+pub(crate) fn sides(part: &mut Part, sampling: &Sampling) -> Split {
+    let provisional = sampling.part(part);
+    let split = split_by_geodesic(&provisional);
+    let (mo, mi) = (provisional.c_out.len() - 1, provisional.c_in.len() - 1);
+    if split.out == 0 || split.inner == 0 || split.out >= mo || split.inner >= mi {
+        *part = provisional;
+        return split;
+    }
+    let (at_out, at_in) = (provisional.c_out[split.out], provisional.c_in[split.inner]);
+    match resample::equal_sides(part, at_out, at_in, sampling) {
+        Some((resampled, out, inner)) => {
+            *part = resampled;
+            Split { out, inner }
+        }
+        None => {
+            *part = provisional;
+            split
+        }
+    }
 }
 
 /// How many interior vertices of each chain belong to the side of v_I0 (the rest belong to v_I1).

@@ -13,7 +13,7 @@ pub enum Error {
         /// What the system said.
         source: std::io::Error,
     },
-    /// The input is larger than [`crate::input::MAX_FILE_SIZE`].
+    /// The input is larger than `input::MAX_FILE_SIZE`.
     #[error("{}: file is {size} bytes, over the limit of {limit} bytes", path.display())]
     TooLarge {
         /// The file.

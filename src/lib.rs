@@ -41,6 +41,7 @@ pub mod output;
 pub mod overlap;
 pub mod paths;
 pub mod quality;
+pub mod resample;
 pub mod scene;
 pub mod timeline;
 

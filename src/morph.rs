@@ -1,23 +1,20 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
 use crate::align::{self, Alignment, Motion};
-use crate::chains::Part;
-use crate::chains::{self, Border, Layout, Outline};
+use crate::chains::{self, Layout, Part};
 use crate::distance::{self, Split};
 use crate::error::{Error, Result};
-use crate::geometry::polygon::{chain_length, ring_length};
-use crate::geometry::resample::{
-    crowded_vertices, resample_chain_pinned as resample_chain,
-    resample_chain_to_pinned as resample_chain_to, Pins,
-};
+use crate::geometry::centre::{centroid, pole};
 use crate::geometry::similarity::Similarity;
-use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
+use crate::geometry::untangle::untangle;
 use crate::geometry::Point;
 use crate::geometry::{translated, Region, Ring};
 use crate::merge::{self, Track};
 use crate::overlap::{overlap_with_core, CoreChoice, Overlap};
 use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
+pub use crate::resample::Density;
+use crate::resample::{self, Sampling};
 use kurbo::Vec2;
 use rayon::prelude::*;
 
@@ -63,7 +60,7 @@ pub struct Options {
     /// Move the destination by this for the morph (the move is undone over time), choosing
     /// how the two shapes overlap; by default they are used where they are drawn, and shapes
     /// that do not overlap are put centroid on centroid, or pole on pole where that does not
-    /// overlap either (see [`pole`]).
+    /// overlap either (see [`crate::geometry::centre::pole`]).
     pub offset: Option<Vec2>,
     /// Which components of the overlap are the core; by default all of them.
     pub core: CoreChoice,
@@ -132,15 +129,6 @@ impl Options {
     }
 }
 
-/// Resampling density.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Density {
-    /// Vertices about this far apart, in user units.
-    Spacing(f64),
-    /// About this many vertices on the longer of the two outlines.
-    Points(usize),
-}
-
 /// A morph from region A to region B: a ring whose every vertex has a path.
 #[derive(Clone, Debug)]
 pub struct Morph {
@@ -195,7 +183,7 @@ impl Morph {
     ) -> Result<Morph> {
         // Read each region by its rings' winding (nonzero), as a renderer does.
         let normal = |r: &Region| {
-            crate::overlap::boolean(
+            crate::geometry::boolean::boolean(
                 r,
                 &Vec::new(),
                 i_overlay::core::overlay_rule::OverlayRule::Subject,
@@ -284,7 +272,7 @@ impl Morph {
                 }
             }
         }
-        let spacing = spacing(a, b, options.density)?;
+        let spacing = resample::spacing(a, b, options.density)?;
         // Slivers are as thin as flattening error: a few times its tolerance, at most a quarter
         // of the spacing.
         let diag = crate::geometry::polygon::bbox(a.iter().chain(b.iter()).flatten().flatten())
@@ -296,12 +284,12 @@ impl Morph {
             ));
         }
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
-        let pins = crowded(&layout, spacing);
-        resample(&mut layout, spacing, &pins);
+        let sampling = Sampling::new(&layout, spacing);
+        resample::resample_outlines(&mut layout, &sampling);
         let splits: Vec<Split> = layout
             .parts
             .par_iter_mut()
-            .map(|p| resample_part(p, spacing, &pins))
+            .map(|p| distance::sides(p, &sampling))
             .collect();
         // Parts are independent: both cores build them.
         let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
@@ -333,7 +321,7 @@ impl Morph {
             offset,
             motion,
             carry_end: carry_end(motion, offset),
-            reach: UNTANGLE_REACH * spacing,
+            reach: sampling.reach,
             fixed,
         };
         Ok(morph)
@@ -354,7 +342,7 @@ impl Morph {
                 // Nothing to trace (a shape that vanishes, or one that appears): `None`.
                 (area > 0.0).then(|| {
                     let rings: Region = self.rings_at(t).into_iter().map(|r| vec![r]).collect();
-                    crate::overlap::boolean_area(&rings, target, OverlayRule::Xor) / area
+                    crate::geometry::boolean::boolean_area(&rings, target, OverlayRule::Xor) / area
                 })
             })
             .collect();
@@ -431,191 +419,5 @@ fn carry_end(motion: Option<Alignment>, offset: Vec2) -> Option<Similarity> {
             scale: 1.0,
         }),
         None => None,
-    }
-}
-
-/// How deep, as a share of the deepest, a point of a region may be and still count as a pole.
-const POLE_DEPTH: f64 = 0.9;
-
-/// A pole of a region nearest to `near`: of the centres of the circles inscribed in the
-/// triangles of its triangulation (holes respected), those at least 90 % as wide as
-/// the widest, the nearest. A point well inside the region; `None` for a region with no area.
-pub fn pole(r: &Region, near: Point) -> Option<Point> {
-    use crate::geometry::polygon::cross;
-    let mut circles: Vec<(f64, Point)> = Vec::new();
-    for component in r {
-        let mut pts: Vec<Point> = Vec::new();
-        let mut holes: Vec<u32> = Vec::new();
-        for (i, ring) in component.iter().enumerate() {
-            if i > 0 {
-                holes.push(pts.len() as u32);
-            }
-            pts.extend_from_slice(ring);
-        }
-        let mut idx: Vec<u32> = Vec::new();
-        earcut::Earcut::new().earcut(pts.iter().map(|p| [p.x, p.y]), &holes, &mut idx);
-        for t in idx.chunks_exact(3) {
-            let [a, b, c] = [t[0], t[1], t[2]].map(|i| pts[i as usize]);
-            let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
-            let per = la + lb + lc;
-            if per > 0.0 {
-                // (Not `polygon::incircle`: that divides, this multiplies by the reciprocal,
-                // as kurbo's Vec2 does; poles, and the offsets they give, differ in the last
-                // bit between the two.)
-                let centre = (a.to_vec2() * la + b.to_vec2() * lb + c.to_vec2() * lc) / per;
-                circles.push((cross(a, b, c).abs() / per, centre.to_point()));
-            }
-        }
-    }
-    let widest = circles.iter().map(|c| c.0).fold(0.0, f64::max);
-    circles
-        .into_iter()
-        .filter(|&(radius, _)| widest > 0.0 && radius >= POLE_DEPTH * widest)
-        .map(|(_, centre)| centre)
-        .min_by(|p, q| p.distance(near).total_cmp(&q.distance(near)))
-}
-
-/// Area-weighted centroid of a region (holes subtract).
-pub fn centroid(r: &Region) -> Point {
-    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for ring in r.iter().flatten() {
-        let n = ring.len();
-        for i in 0..n {
-            let (p, q) = (ring[i], ring[(i + 1) % n]);
-            let c = p.x * q.y - q.x * p.y;
-            a += c;
-            cx += (p.x + q.x) * c;
-            cy += (p.y + q.y) * c;
-        }
-    }
-    if a.abs() < 1e-300 {
-        return r
-            .first()
-            .and_then(|s| s.first())
-            .and_then(|ring| ring.first())
-            .copied()
-            .unwrap_or(Point::ZERO);
-    }
-    Point::new(cx / (3.0 * a), cy / (3.0 * a))
-}
-
-fn spacing(a: &Region, b: &Region, density: Density) -> Result<f64> {
-    let longest = |r: &Region| {
-        r.iter()
-            .flatten()
-            .map(|ring| ring_length(ring))
-            .sum::<f64>()
-    };
-    let len = longest(a).max(longest(b));
-    let s = match density {
-        Density::Spacing(s) => s,
-        Density::Points(n) => len / n.max(8) as f64,
-    };
-    if !(s.is_finite() && s > 0.0) {
-        return Err(Error::Usage(format!(
-            "spacing must be a positive number, got {s}"
-        )));
-    }
-    // Never more than a million vertices, whatever was asked.
-    Ok(s.max(len / 1.0e6))
-}
-
-/// Sides whose chains differ in length by more than this factor keep the paper's count rules.
-const MAX_EQUALIZED_RATIO: f64 = 3.0;
-
-/// Resamples a part (given as flattened chains) and splits it into its two sides, each side of
-/// C_out and C_in resampled to the same number of vertices, so that the matching counted from
-/// each intersection vertex pairs the k-th vertex of one chain with the k-th of the other all
-/// the way up: the paper's unequal-count rules (stacked extras, surplus vertices sent to the
-/// intersection vertex) bunch vertices at the corners of a part whose chains differ in length.
-/// The split is found on a provisional resampling and moved to the nearest flattened vertex.
-/// Parts whose split leaves a side empty, or whose chains differ in length by more than
-/// [`MAX_EQUALIZED_RATIO`] on a side, keep plain spacing and the paper's rules.
-fn resample_part(part: &mut Part, spacing: f64, pins: &Pins) -> Split {
-    let provisional = Part {
-        kind: part.kind,
-        c_out: resample_chain(&part.c_out, spacing, pins),
-        c_in: resample_chain(&part.c_in, spacing, pins),
-    };
-    let split = distance::split_by_geodesic(&provisional);
-    let (mo, mi) = (provisional.c_out.len() - 1, provisional.c_in.len() - 1);
-    if split.out == 0 || split.inner == 0 || split.out >= mo || split.inner >= mi {
-        *part = provisional;
-        return split;
-    }
-    let nearest = |chain: &[Point], p: Point| {
-        (1..chain.len() - 1).min_by(|&a, &b| chain[a].distance(p).total_cmp(&chain[b].distance(p)))
-    };
-    let (Some(ho), Some(hi)) = (
-        nearest(&part.c_out, provisional.c_out[split.out]),
-        nearest(&part.c_in, provisional.c_in[split.inner]),
-    ) else {
-        *part = provisional;
-        return split;
-    };
-    let pieces = |chain: &[Point]| ((chain_length(chain) / spacing).round() as usize).max(1);
-    let (o0, i0) = (pieces(&part.c_out[..=ho]), pieces(&part.c_in[..=hi]));
-    let (o1, i1) = (pieces(&part.c_out[ho..]), pieces(&part.c_in[hi..]));
-    // A narrow base under a long part (a tentacle) keeps the paper's rule: crowding the base
-    // with as many vertices as the part's sides makes its front fold.
-    let ratio = |a: usize, b: usize| a.max(b) as f64 / a.min(b) as f64;
-    if ratio(o0, i0) > MAX_EQUALIZED_RATIO || ratio(o1, i1) > MAX_EQUALIZED_RATIO {
-        *part = provisional;
-        return split;
-    }
-    let (n0, n1) = (o0.max(i0), o1.max(i1));
-    // Corners can take more pieces than asked: the split is wherever the first side ends.
-    let join = |chain: &[Point], at: usize| {
-        let mut a = resample_chain_to(&chain[..=at], n0, pins);
-        let first = a.len() - 1;
-        let b = resample_chain_to(&chain[at..], n1, pins);
-        a.extend(&b[1..]);
-        (a, first)
-    };
-    let (c_out, out) = join(&part.c_out, ho);
-    let (c_in, inner) = join(&part.c_in, hi);
-    part.c_out = c_out;
-    part.c_in = c_in;
-    Split { out, inner }
-}
-
-/// The flattened vertices resampling keeps: those within half a spacing of another chain of
-/// the layout (see [`crowded_vertices`]), so that outlines running closer than the spacing
-/// (cracks, the two sides of a cut) keep the overlay's own simple polylines there.
-fn crowded(layout: &Layout, spacing: f64) -> Pins {
-    let mut chains: Vec<(&[Point], bool)> = Vec::new();
-    for outline in &layout.rings {
-        if let Outline::Core(runs) = outline {
-            for run in runs.iter().filter(|r| r.border == Border::Shared) {
-                chains.push((&run.chain, false));
-            }
-        }
-    }
-    for part in &layout.parts {
-        chains.push((&part.c_out, false));
-        chains.push((&part.c_in, false));
-    }
-    for island in &layout.islands {
-        chains.push((&island.ring, true));
-    }
-    crowded_vertices(&chains, 0.5 * spacing)
-}
-
-fn resample(layout: &mut Layout, spacing: f64, pins: &Pins) {
-    for outline in layout.rings.iter_mut() {
-        if let Outline::Core(runs) = outline {
-            for run in runs.iter_mut().filter(|r| r.border == Border::Shared) {
-                run.chain = resample_chain(&run.chain, spacing, pins);
-            }
-        }
-    }
-    for island in layout.islands.iter_mut() {
-        let mut chain = island.ring.clone();
-        chain.push(island.ring[0]);
-        let mut r = resample_chain(&chain, spacing, pins);
-        r.pop();
-        if r.len() >= 3 {
-            island.ring = r;
-        }
     }
 }

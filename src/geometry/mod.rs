@@ -5,6 +5,8 @@
 //! whose last point is *not* a repeat of the first; a *chain* is an open polyline whose two end
 //! points are both kept.
 
+pub mod boolean;
+pub mod centre;
 pub mod flatten;
 pub mod geodesic;
 pub mod polygon;

@@ -13,10 +13,10 @@
 use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Split};
+use crate::geometry::boolean::boolean_areas;
 use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
 use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
-use crate::overlap::boolean_areas;
 use i_overlay::core::overlay_rule::OverlayRule;
 
 /// Why a part got its paths.

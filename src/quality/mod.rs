@@ -7,11 +7,11 @@
 
 pub mod played;
 
+use crate::geometry::boolean::{boolean, boolean_area};
 use crate::geometry::polygon::{
     bbox, cross, crossing_pairs, region_area, ring_length, signed_area, EdgeRef,
 };
 use crate::geometry::{Point, Region, Ring};
-use crate::overlap::{boolean, boolean_area};
 use crate::Morph;
 use i_overlay::core::overlay_rule::OverlayRule;
 

@@ -2,9 +2,9 @@
 //! the `motion_sweep` tool.
 
 use i_overlay::core::overlay_rule::OverlayRule;
+use svgmorph::geometry::boolean::boolean_area;
 use svgmorph::geometry::polygon::region_area;
 use svgmorph::geometry::{Region, Ring};
-use svgmorph::overlap::boolean_area;
 use svgmorph::quality::played::Track;
 use svgmorph::{Easing, Morph};
 
