@@ -1,4 +1,4 @@
-//! Topological distance and the split of a part into its two sides (paper step 4).
+//! Topological distance, the split of a part into its two sides and the matching of a part into its two sides (paper step 4).
 //!
 //! The paper gives every vertex of a part its topological distance d(v): the number of edges
 //! along the boundary to the nearer intersection vertex, positive on C_out and negative on C_in.
@@ -7,19 +7,16 @@
 //! count is not the tip), so svgmorph splits by geodesic distance inside the part instead: a
 //! vertex belongs to the side of the intersection vertex it is nearer to, walking inside the
 //! part. On a symmetric part both rules agree.
+//!
+//! The step's product is a [`Matching`] per part: the paper's pairing of every C_out vertex
+//! with a C_in vertex, side by side, and the level of every vertex, its depth inside the part
+//! (where the paper counts edges), which the paths of step 5 are timed by.
 
 use crate::chains::Part;
 use crate::geometry::geodesic::Triangulation;
 use crate::geometry::Point;
 use crate::resample::{self, Sampling};
-
-/// The paper's topological distances: `(d on C_out, d on C_in)`, each indexed like its chain.
-pub fn topological_distances(part: &Part) -> (Vec<i64>, Vec<i64>) {
-    let d = |len: usize, sign: i64| -> Vec<i64> {
-        (0..len).map(|k| sign * k.min(len - 1 - k) as i64).collect()
-    };
-    (d(part.c_out.len(), 1), d(part.c_in.len(), -1))
-}
+use std::sync::Arc;
 
 /// Resamples a part (given as flattened chains) and splits it into its two sides, each side of
 /// C_out and C_in resampled to the same number of vertices where that can be done
@@ -46,6 +43,13 @@ pub(crate) fn sides(part: &mut Part, sampling: &Sampling) -> Split {
             split
         }
     }
+}
+
+/// Step 4 for one part (given as flattened chains): resampled side by side ([`sides`]) and
+/// matched ([`Matching::new`]).
+pub(crate) fn matching(part: &mut Part, sampling: &Sampling) -> Matching {
+    let split = sides(part, sampling);
+    Matching::new(part, split)
 }
 
 /// How many interior vertices of each chain belong to the side of v_I0 (the rest belong to v_I1).
@@ -113,6 +117,147 @@ fn deepest(v: &[f64]) -> usize {
     (first + last) / 2 + 1
 }
 
+/// The matched vertices of one side, counted from its intersection vertex outwards.
+struct Side {
+    /// Start positions (C_out vertices, extras first).
+    starts: Vec<Point>,
+    /// For each start, the index into the side's C_in vertices, or `None` for the intersection vertex.
+    targets: Vec<Option<usize>>,
+}
+
+/// Matches one side: `outs` and `ins` are counted from the intersection vertex `vi`; `toward` is
+/// the next C_out point after `vi`, along which extras are spread.
+fn match_side(vi: Point, toward: Point, outs: &[Point], ins: &[Point]) -> Side {
+    let (h, g) = (outs.len(), ins.len());
+    if h >= g {
+        let targets = (0..h).map(|i| (i >= h - g).then(|| i - (h - g))).collect();
+        Side {
+            starts: outs.to_vec(),
+            targets,
+        }
+    } else {
+        let e = g - h;
+        let mut starts: Vec<Point> = (1..=e)
+            .map(|j| vi.lerp(toward, j as f64 / (e + 1) as f64))
+            .collect();
+        starts.extend_from_slice(outs);
+        Side {
+            starts,
+            targets: (0..g).map(Some).collect(),
+        }
+    }
+}
+
+/// The paper's matching for a part, as a ring of vertices with a start and a target per vertex.
+pub struct Matching {
+    /// The part's ring: v_I0, the moving vertices' starts in order, v_I1, then C_in back to v_I0.
+    pub ring: Vec<Point>,
+    /// Number of moving vertices on the v_I0 side (ring indices 1..=k0).
+    pub k0: usize,
+    /// Number of moving vertices on the v_I1 side (ring indices k0+1..=k0+k1).
+    pub k1: usize,
+    /// Target ring index of each moving vertex, in ring order.
+    pub targets: Vec<usize>,
+    /// The ring triangulated (`None` if it cannot be), shared by every path built on it.
+    pub(crate) tri: Option<Arc<Triangulation>>,
+    /// The level of every ring vertex (see `levels`).
+    pub(crate) levels: Vec<f64>,
+}
+
+impl Matching {
+    /// Builds the matching of a resampled part split into sides.
+    pub fn new(part: &Part, split: Split) -> Matching {
+        let (co, ci) = (&part.c_out, &part.c_in);
+        let (m, n) = (co.len() - 2, ci.len() - 2);
+        let (h, g) = (split.out.min(m), split.inner.min(n));
+        let (v0, v1) = (co[0], co[m + 1]);
+        let mid = v0.midpoint(v1);
+        let first = |outs: &[Point]| {
+            outs.first()
+                .copied()
+                .unwrap_or(if m == 0 { mid } else { co[1] })
+        };
+        let outs0: Vec<Point> = co[1..=h].to_vec();
+        let outs1: Vec<Point> = co[h + 1..=m].iter().rev().copied().collect();
+        let ins0: Vec<Point> = ci[1..=g].to_vec();
+        let ins1: Vec<Point> = ci[g + 1..=n].iter().rev().copied().collect();
+        let s0 = match_side(v0, first(&outs0), &outs0, &ins0);
+        let toward1 = outs1
+            .first()
+            .copied()
+            .unwrap_or(if m == 0 { mid } else { co[m] });
+        let s1 = match_side(v1, toward1, &outs1, &ins1);
+        let (k0, k1) = (s0.starts.len(), s1.starts.len());
+        let k = k0 + k1;
+        let mut ring = vec![v0];
+        ring.extend(&s0.starts);
+        ring.extend(s1.starts.iter().rev());
+        ring.push(v1);
+        ring.extend(ci[1..=n].iter().rev());
+        let mut targets: Vec<usize> = s0
+            .targets
+            .iter()
+            .map(|t| t.map_or(0, |i| k + 1 + n - i))
+            .collect();
+        targets.extend(
+            s1.targets
+                .iter()
+                .rev()
+                .map(|t| t.map_or(k + 1, |i| k + 2 + i)),
+        );
+        let tri = Triangulation::new(&ring).map(Arc::new);
+        let mut mm = Matching {
+            ring,
+            k0,
+            k1,
+            targets,
+            tri,
+            levels: Vec::new(),
+        };
+        mm.levels = levels(&mm);
+        mm
+    }
+
+    /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
+    pub(crate) fn on_first_side(&self, i: usize) -> bool {
+        i <= self.k0
+    }
+}
+
+/// The level of every ring vertex (computed once, when the matching is built): on C_out its distance inside the part to C_in, on C_in minus
+/// its distance to C_out (geodesic, along a triangulation). Where the paper counts edges to the
+/// nearer intersection vertex, this measures how deep inside the part a vertex lies, so that
+/// both walls of a curled arm or of a channel keep level with each other, whatever their
+/// lengths. By ring arc length from the nearer intersection vertex if the part cannot be
+/// triangulated.
+fn levels(mm: &Matching) -> Vec<f64> {
+    let k = mm.k0 + mm.k1;
+    let len = mm.ring.len();
+    let c_out: Vec<usize> = (0..=k + 1).collect();
+    let mut c_in: Vec<usize> = (k + 2..len).collect();
+    c_in.extend([0, k + 1]);
+    if let Some(tri) = &mm.tri {
+        let (d_in, d_out) = (tri.distances_from(&c_in), tri.distances_from(&c_out));
+        return (0..len)
+            .map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] })
+            .collect();
+    }
+    let cum = crate::geometry::resample::cumulative_lengths(&mm.ring);
+    let total = crate::geometry::polygon::ring_length(&mm.ring);
+    let (s0, s1) = (0.0, cum[k + 1]);
+    (0..len)
+        .map(|i| {
+            let d = |a: f64| (cum[i] - a).abs().min(total - (cum[i] - a).abs());
+            let v = d(s0).min(d(s1));
+            if i <= k + 1 {
+                v
+            } else {
+                -v
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -143,10 +288,18 @@ mod tests {
     }
 
     #[test]
-    fn topological_distances_count_edges_to_the_nearer_intersection() {
-        let (out, inn) = topological_distances(&hand_made());
-        assert_eq!(out, vec![0, 1, 2, 3, 2, 1, 0]);
-        assert_eq!(inn, vec![0, -1, -2, -1, 0]);
+    fn levels_are_depth_inside_the_part_positive_on_c_out_and_negative_on_c_in() {
+        let part = hand_made();
+        let mm = Matching::new(&part, split_by_geodesic(&part));
+        let k = mm.k0 + mm.k1;
+        // The intersection vertices are level 0, C_out above them, C_in below.
+        assert!(mm.levels[0].abs() < 1e-9 && mm.levels[k + 1].abs() < 1e-9);
+        assert!(mm.levels[1..=k].iter().all(|&l| l > 0.0));
+        assert!(mm.levels[k + 2..].iter().all(|&l| l < 0.0));
+        // The apex (2,6) is the deepest vertex.
+        let apex = mm.ring.iter().position(|&p| p == Point::new(2.0, 6.0));
+        let deepest = mm.levels.iter().copied().fold(f64::MIN, f64::max);
+        assert_eq!(mm.levels[apex.unwrap()], deepest, "{:?}", mm.levels);
     }
 
     #[test]

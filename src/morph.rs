@@ -2,7 +2,7 @@
 
 use crate::align::{self, Alignment, Motion};
 use crate::chains::{self, Layout, Part};
-use crate::distance::{self, Split};
+use crate::distance::{self, Matching};
 use crate::error::{Error, Result};
 use crate::geometry::centre::{centroid, pole};
 use crate::geometry::similarity::Similarity;
@@ -286,18 +286,18 @@ impl Morph {
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
         let sampling = Sampling::new(&layout, spacing);
         resample::resample_outlines(&mut layout, &sampling);
-        let splits: Vec<Split> = layout
+        let matchings: Vec<Matching> = layout
             .parts
             .par_iter_mut()
-            .map(|p| distance::sides(p, &sampling))
+            .map(|p| distance::matching(p, &sampling))
             .collect();
         // Parts are independent: both cores build them.
         let (parts, choices): (Vec<PartPaths>, Vec<Choice>) = layout
             .parts
             .par_iter()
-            .zip(&splits)
+            .zip(&matchings)
             .enumerate()
-            .map(|(i, (p, &split))| paths::build(p, split, choose(i, p), options.shape))
+            .map(|(i, (p, mm))| paths::build(p, mm, choose(i, p), options.shape))
             .unzip();
         let islands: Vec<IslandPaths> = layout
             .islands

@@ -12,7 +12,7 @@
 
 use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
-use crate::distance::{part_ring, Split};
+use crate::distance::{part_ring, Matching};
 use crate::geometry::boolean::boolean_areas;
 use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
 use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
@@ -35,35 +35,34 @@ pub struct Choice {
     pub depth: f64,
 }
 
-/// Builds a part's paths by `method` (Perimeter paths by `shape`), its sides split by `split`
-/// (see [`crate::distance::split_by_geodesic`]).
-pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (PartPaths, Choice) {
-    let mm = perimeter::Matching::new(part, split);
+/// Builds a part's paths by `method` (Perimeter paths by `shape`) on its matching `mm` (step 4,
+/// see [`Matching`]).
+pub fn build(part: &Part, mm: &Matching, method: Method, shape: PathShape) -> (PartPaths, Choice) {
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
     let candidates: Vec<Box<dyn Fn() -> Option<PartPaths> + '_>> = match method {
         Method::Perimeter => match shape {
             PathShape::Auto => vec![
-                Box::new(|| perimeter::taut_paths(part, &mm)),
-                Box::new(|| Some(perimeter::boundary_paths(part, &mm))),
+                Box::new(|| perimeter::taut_paths(part, mm)),
+                Box::new(|| Some(perimeter::boundary_paths(part, mm))),
             ],
             PathShape::Taut => vec![Box::new(|| {
-                perimeter::taut_paths(part, &mm)
-                    .or_else(|| Some(perimeter::boundary_paths(part, &mm)))
+                perimeter::taut_paths(part, mm)
+                    .or_else(|| Some(perimeter::boundary_paths(part, mm)))
             })],
-            PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, &mm)))],
+            PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, mm)))],
         },
-        Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, &mm)))],
-        Method::Depth => vec![Box::new(|| depth::depth(part, same_ring(&mm, part)))],
+        Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, mm)))],
+        Method::Depth => vec![Box::new(|| depth::depth(part, same_ring(mm, part)))],
         Method::Projection => vec![Box::new(|| {
             Some(projection(part, projection::side_test(part)))
         })],
         Method::Auto => vec![
-            Box::new(|| depth::depth(part, same_ring(&mm, part))),
-            Box::new(|| perimeter::taut_paths(part, &mm)),
-            Box::new(|| Some(perimeter::boundary_paths(part, &mm))),
+            Box::new(|| depth::depth(part, same_ring(mm, part))),
+            Box::new(|| perimeter::taut_paths(part, mm)),
+            Box::new(|| Some(perimeter::boundary_paths(part, mm))),
             Box::new(|| Some(projection(part, projection::side_test(part)))),
-            Box::new(|| Some(midpoint::midpoint_on(part, &mm))),
+            Box::new(|| Some(midpoint::midpoint_on(part, mm))),
         ],
     };
     let instants = score_instants(&mm.levels);
@@ -102,7 +101,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
     let paths = match best {
         Some((_, p)) => p,
         // Boundary paths run along the part's own outline: their ends are exact.
-        None => perimeter::boundary_paths(part, &mm),
+        None => perimeter::boundary_paths(part, mm),
     };
     let choice = Choice {
         used: paths.used,
@@ -116,7 +115,7 @@ pub fn build(part: &Part, split: Split, method: Method, shape: PathShape) -> (Pa
 
 /// The matching's triangulation where its ring is the part's own (no extra starts).
 fn same_ring<'a>(
-    mm: &'a perimeter::Matching,
+    mm: &'a crate::distance::Matching,
     part: &Part,
 ) -> Option<&'a crate::geometry::geodesic::Triangulation> {
     (mm.ring.len() + 2 == part.c_out.len() + part.c_in.len())
@@ -329,7 +328,8 @@ mod tests {
         // The lobe is simple: depth paths score 0, and nothing after them can win.
         let part = lobe(100);
         let split = crate::distance::split_by_count(&part);
-        let (paths, choice) = build(&part, split, Method::Auto, PathShape::Auto);
+        let mm = Matching::new(&part, split);
+        let (paths, choice) = build(&part, &mm, Method::Auto, PathShape::Auto);
         assert_eq!(choice.scores.len(), 1, "{:?}", choice.scores);
         assert!(choice.scores[0].1 <= TIE, "{:?}", choice.scores);
         assert_eq!(choice.untried, 4);

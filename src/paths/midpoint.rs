@@ -21,9 +21,9 @@
 //! pairs at levels 3, 2, 1 meet on the spine x = 2 in turn: the square closes like a zip from the
 //! top down, with a pointed top, and each pair then drops to its targets on the base.
 
-use super::perimeter::Matching;
 use super::{PartPaths, Used, VertexPath};
 use crate::chains::Part;
+use crate::distance::Matching;
 use crate::distance::Split;
 use crate::geometry::Point;
 

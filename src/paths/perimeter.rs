@@ -13,7 +13,7 @@
 //!
 //! Timing ("Time along a path" in the design notes). Uniform speed along every path makes long
 //! paths overtake short ones and collapses a side to a needle half-way, so neither shape uses it:
-//! - Boundary paths use one front per part ([`Front`]) over the levels (`levels`): depth
+//! - Boundary paths use one front per part ([`Front`]) over the levels ([`Matching`]`::levels`, step 4): depth
 //!   inside the part, positive on C_out, negative on C_in, 0 at the intersection vertices. The
 //!   front sweeps from the highest level to the lowest at constant speed, and each vertex sits
 //!   on its walk where the walk's level first falls below the front, never before its start nor
@@ -25,57 +25,9 @@
 
 use super::{Motion, PartPaths, PathShape, VertexPath};
 use crate::chains::Part;
-use crate::distance::Split;
-use crate::geometry::geodesic::Triangulation;
+use crate::distance::{Matching, Split};
 use crate::geometry::Point;
 use std::sync::Arc;
-
-/// The matched vertices of one side, counted from its intersection vertex outwards.
-struct Side {
-    /// Start positions (C_out vertices, extras first).
-    starts: Vec<Point>,
-    /// For each start, the index into the side's C_in vertices, or `None` for the intersection vertex.
-    targets: Vec<Option<usize>>,
-}
-
-/// Matches one side: `outs` and `ins` are counted from the intersection vertex `vi`; `toward` is
-/// the next C_out point after `vi`, along which extras are spread.
-fn match_side(vi: Point, toward: Point, outs: &[Point], ins: &[Point]) -> Side {
-    let (h, g) = (outs.len(), ins.len());
-    if h >= g {
-        let targets = (0..h).map(|i| (i >= h - g).then(|| i - (h - g))).collect();
-        Side {
-            starts: outs.to_vec(),
-            targets,
-        }
-    } else {
-        let e = g - h;
-        let mut starts: Vec<Point> = (1..=e)
-            .map(|j| vi.lerp(toward, j as f64 / (e + 1) as f64))
-            .collect();
-        starts.extend_from_slice(outs);
-        Side {
-            starts,
-            targets: (0..g).map(Some).collect(),
-        }
-    }
-}
-
-/// The paper's matching for a part, as a ring of vertices with a start and a target per vertex.
-pub struct Matching {
-    /// The part's ring: v_I0, the moving vertices' starts in order, v_I1, then C_in back to v_I0.
-    pub ring: Vec<Point>,
-    /// Number of moving vertices on the v_I0 side (ring indices 1..=k0).
-    pub k0: usize,
-    /// Number of moving vertices on the v_I1 side (ring indices k0+1..=k0+k1).
-    pub k1: usize,
-    /// Target ring index of each moving vertex, in ring order.
-    pub targets: Vec<usize>,
-    /// The ring triangulated (`None` if it cannot be), shared by every path built on it.
-    pub(crate) tri: Option<Arc<Triangulation>>,
-    /// The level of every ring vertex (see [`levels`]).
-    pub(crate) levels: Vec<f64>,
-}
 
 impl Matching {
     /// The part's paths for these moving-vertex paths, built by `used`.
@@ -99,64 +51,6 @@ impl Matching {
             k0: self.k0,
             inside: self.tri.clone(),
         }
-    }
-
-    /// Builds the matching of a resampled part split into sides.
-    pub fn new(part: &Part, split: Split) -> Matching {
-        let (co, ci) = (&part.c_out, &part.c_in);
-        let (m, n) = (co.len() - 2, ci.len() - 2);
-        let (h, g) = (split.out.min(m), split.inner.min(n));
-        let (v0, v1) = (co[0], co[m + 1]);
-        let mid = v0.midpoint(v1);
-        let first = |outs: &[Point]| {
-            outs.first()
-                .copied()
-                .unwrap_or(if m == 0 { mid } else { co[1] })
-        };
-        let outs0: Vec<Point> = co[1..=h].to_vec();
-        let outs1: Vec<Point> = co[h + 1..=m].iter().rev().copied().collect();
-        let ins0: Vec<Point> = ci[1..=g].to_vec();
-        let ins1: Vec<Point> = ci[g + 1..=n].iter().rev().copied().collect();
-        let s0 = match_side(v0, first(&outs0), &outs0, &ins0);
-        let toward1 = outs1
-            .first()
-            .copied()
-            .unwrap_or(if m == 0 { mid } else { co[m] });
-        let s1 = match_side(v1, toward1, &outs1, &ins1);
-        let (k0, k1) = (s0.starts.len(), s1.starts.len());
-        let k = k0 + k1;
-        let mut ring = vec![v0];
-        ring.extend(&s0.starts);
-        ring.extend(s1.starts.iter().rev());
-        ring.push(v1);
-        ring.extend(ci[1..=n].iter().rev());
-        let mut targets: Vec<usize> = s0
-            .targets
-            .iter()
-            .map(|t| t.map_or(0, |i| k + 1 + n - i))
-            .collect();
-        targets.extend(
-            s1.targets
-                .iter()
-                .rev()
-                .map(|t| t.map_or(k + 1, |i| k + 2 + i)),
-        );
-        let tri = Triangulation::new(&ring).map(Arc::new);
-        let mut mm = Matching {
-            ring,
-            k0,
-            k1,
-            targets,
-            tri,
-            levels: Vec::new(),
-        };
-        mm.levels = levels(&mm);
-        mm
-    }
-
-    /// Whether ring index `i` (a moving vertex) is on the v_I0 side.
-    pub(crate) fn on_first_side(&self, i: usize) -> bool {
-        i <= self.k0
     }
 
     /// The boundary walk from moving vertex `i` to its target, through its intersection vertex.
@@ -341,40 +235,6 @@ fn walk_indices(mm: &Matching, i: usize) -> Vec<usize> {
         out.push(j);
     }
     out
-}
-
-/// The level of every ring vertex (computed once, when the matching is built): on C_out its distance inside the part to C_in, on C_in minus
-/// its distance to C_out (geodesic, along a triangulation). Where the paper counts edges to the
-/// nearer intersection vertex, this measures how deep inside the part a vertex lies, so that
-/// both walls of a curled arm or of a channel keep level with each other, whatever their
-/// lengths. By ring arc length from the nearer intersection vertex if the part cannot be
-/// triangulated.
-pub(crate) fn levels(mm: &Matching) -> Vec<f64> {
-    let k = mm.k0 + mm.k1;
-    let len = mm.ring.len();
-    let c_out: Vec<usize> = (0..=k + 1).collect();
-    let mut c_in: Vec<usize> = (k + 2..len).collect();
-    c_in.extend([0, k + 1]);
-    if let Some(tri) = &mm.tri {
-        let (d_in, d_out) = (tri.distances_from(&c_in), tri.distances_from(&c_out));
-        return (0..len)
-            .map(|i| if i <= k + 1 { d_in[i] } else { -d_out[i] })
-            .collect();
-    }
-    let cum = crate::geometry::resample::cumulative_lengths(&mm.ring);
-    let total = crate::geometry::polygon::ring_length(&mm.ring);
-    let (s0, s1) = (0.0, cum[k + 1]);
-    (0..len)
-        .map(|i| {
-            let d = |a: f64| (cum[i] - a).abs().min(total - (cum[i] - a).abs());
-            let v = d(s0).min(d(s1));
-            if i <= k + 1 {
-                v
-            } else {
-                -v
-            }
-        })
-        .collect()
 }
 
 /// Taut Perimeter paths, on a matching already built.
