@@ -124,39 +124,114 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
 /// shared with the core counting as shared outline.
 pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
     if ov.core.is_empty() {
-        if !(ov.absorbed.is_empty() || ov.grown.is_empty()) {
-            return Err(Error::NoCrossing("the shapes do not overlap".into()));
-        }
-        // One side is empty: everything grows from, or shrinks to, points.
-        let mut layout = Layout {
-            rings: Vec::new(),
-            parts: Vec::new(),
-            islands: Vec::new(),
-        };
-        for (kind, shape) in ov
-            .absorbed
-            .iter()
-            .map(|s| (PartKind::Absorbed, s))
-            .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
-        {
-            let mut chain = shape[0].clone();
-            chain.push(shape[0][0]);
-            let mut ring = splice_holes(chain, &shape[1..], signed_area(&shape[0]));
-            ring.pop();
-            layout.islands.push(Island {
-                kind,
-                ring,
-                present_at_start: kind == PartKind::Absorbed,
-            });
-            layout.rings.push(Outline::Island(layout.islands.len() - 1));
-        }
-        return Ok(layout);
+        return apart_layout(ov);
     }
     let core_rings: Vec<&Ring> = ov.core.iter().flatten().collect();
-    let core_edges: rustc_hash::FxHashSet<(Key, Key)> =
-        core_rings.iter().flat_map(|r| edge_keys(r)).collect();
-    // A sliver runs along the core: thin, and sharing outline with it (a thin island is real).
-    // The thinnest go first, as long as all dropped stay under 0.2 % of the drawing's area.
+    let core_edges: HashSet<(Key, Key)> = core_rings.iter().flat_map(|r| edge_keys(r)).collect();
+    let kept = without_slivers(ov, &core_edges, min_width);
+    let pieces = cut_pieces(kept, &core_edges, &pinches(&core_rings));
+    let (gaps, pieces) = closed_off(pieces, &core_rings);
+    let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
+    let labels = owners(&core_rings, &all);
+    let whole = |k: usize| {
+        labels[k]
+            .first()
+            .copied()
+            .flatten()
+            .filter(|_| labels[k].windows(2).all(|w| w[0] == w[1]))
+    };
+    // One shape inside the other: the only core ring is owned whole by a ring-shaped part.
+    if ov.core.len() == 1
+        && ov.core[0].len() == 1
+        && all.len() == 1
+        && all[0].1.len() == 2
+        && whole(0).is_some()
+    {
+        if nested {
+            return Ok(nested_layout(core_rings[0], &all[0].1[0], all[0].0));
+        }
+        return Err(nested_error());
+    }
+    let mut layout = Layout::empty();
+    let mut used = vec![0usize; all.len()];
+    for (k, ring) in core_rings.iter().enumerate() {
+        if let Some(i) = whole(k) {
+            used[i] += 1;
+            let (kind, shape) = all[i];
+            layout.attach_whole(ring, kind, shape, &core_edges, nested)?;
+        } else {
+            layout.attach_runs(ring, &labels[k], &all, &mut used, &core_edges)?;
+        }
+    }
+    for (kind, shape) in gaps {
+        let present_at_start = kind == PartKind::Absorbed;
+        layout.push_island(kind, shape[0].clone(), present_at_start);
+    }
+    for (i, &(kind, shape)) in all.iter().enumerate() {
+        match used[i] {
+            0 => {
+                // An island: a component of A or B that does not touch the core; its holes are
+                // joined to its outline by slits.
+                let ring = spliced_ring(&shape[0], &shape[1..], signed_area(&shape[0]));
+                layout.push_island(kind, ring, kind == PartKind::Absorbed);
+            }
+            1 => {}
+            n => {
+                return Err(Error::Unsupported(format!(
+                    "a part touches the overlap along {n} separate stretches; this version needs each part attached once"
+                )))
+            }
+        }
+    }
+    Ok(layout)
+}
+
+/// The error for one shape inside the other when that is not morphed through a slit.
+fn nested_error() -> Error {
+    Error::NoCrossing("one shape lies inside the other without their outlines crossing".into())
+}
+
+/// `outer` closed, its `holes` joined to it by slits (see `splice_holes`, `sense` the
+/// orientation they are joined in), and opened again: an island's ring.
+fn spliced_ring(outer: &Ring, holes: &[Ring], sense: f64) -> Ring {
+    let mut chain = outer.clone();
+    chain.push(outer[0]);
+    let mut ring = splice_holes(chain, holes, sense);
+    ring.pop();
+    ring
+}
+
+/// The layout of shapes with no overlap, one side empty: everything grows from, or shrinks to,
+/// points (an error when both sides have shapes: they do not overlap).
+fn apart_layout(ov: &Overlap) -> Result<Layout> {
+    if !(ov.absorbed.is_empty() || ov.grown.is_empty()) {
+        return Err(Error::NoCrossing("the shapes do not overlap".into()));
+    }
+    let mut layout = Layout::empty();
+    for (kind, shape) in every_part(ov) {
+        let ring = spliced_ring(&shape[0], &shape[1..], signed_area(&shape[0]));
+        layout.push_island(kind, ring, kind == PartKind::Absorbed);
+    }
+    Ok(layout)
+}
+
+/// Every component of A − C (absorbed) and of B − C (grown), in that order.
+fn every_part(ov: &Overlap) -> impl Iterator<Item = (PartKind, &Vec<Ring>)> {
+    ov.absorbed
+        .iter()
+        .map(|s| (PartKind::Absorbed, s))
+        .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
+}
+
+/// The parts of `ov` without its slivers: parts thin (mean width under `min_width`) and
+/// sharing outline with the core (a thin island is real). The thinnest go first, as long as
+/// all dropped stay under 0.2 % of the area of their side (what A loses to dropped absorbed
+/// slivers is measured against A).
+fn without_slivers<'a>(
+    ov: &'a Overlap,
+    core_edges: &HashSet<(Key, Key)>,
+    min_width: f64,
+) -> Vec<(PartKind, &'a Vec<Ring>)> {
     let area_of = |s: &Vec<Ring>| s.iter().map(|r| signed_area(r)).sum::<f64>().abs();
     let touches = |r: &Ring| edge_keys(r).any(|e| core_edges.contains(&e));
     let thin = |s: &Vec<Ring>| {
@@ -166,13 +241,7 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             .sum();
         s.iter().any(touches) && 2.0 * area_of(s) < min_width * perimeter
     };
-    let every: Vec<(PartKind, &Vec<Ring>)> = ov
-        .absorbed
-        .iter()
-        .map(|s| (PartKind::Absorbed, s))
-        .chain(ov.grown.iter().map(|s| (PartKind::Grown, s)))
-        .collect();
-    // Budgets per side: what A loses to dropped absorbed slivers is measured against A.
+    let every: Vec<(PartKind, &Vec<Ring>)> = every_part(ov).collect();
     let core_area: f64 = ov.core.iter().map(area_of).sum();
     let side_area = |k: PartKind| {
         core_area
@@ -201,51 +270,69 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             dropped[i] = true;
         }
     }
-    let kept: Vec<(PartKind, &Vec<Ring>)> = every
+    every
         .iter()
         .enumerate()
         .filter(|(i, _)| !dropped[*i])
         .map(|(_, p)| *p)
-        .collect();
-    // Points where the core touches itself (or two of its components touch).
+        .collect()
+}
+
+/// Points where the core touches itself (or two of its components touch).
+fn pinches(core_rings: &[&Ring]) -> HashSet<Key> {
     let mut seen: HashMap<Key, usize> = HashMap::default();
     for p in core_rings.iter().flat_map(|r| r.iter()) {
         *seen.entry(key(*p)).or_default() += 1;
     }
-    let pinches: rustc_hash::FxHashSet<Key> = seen
-        .into_iter()
+    seen.into_iter()
         .filter(|&(_, c)| c > 1)
         .map(|(k, _)| k)
-        .collect();
-    // A part attached along several stretches is cut into parts attached along one each.
+        .collect()
+}
+
+/// The parts, each attached along several stretches cut into parts attached along one each.
+fn cut_pieces(
+    kept: Vec<(PartKind, &Vec<Ring>)>,
+    core_edges: &HashSet<(Key, Key)>,
+    pinches: &HashSet<Key>,
+) -> Vec<(PartKind, Vec<Ring>)> {
+    let touches = |r: &Ring| edge_keys(r).any(|e| core_edges.contains(&e));
     let mut pieces: Vec<(PartKind, Vec<Ring>)> = Vec::new();
     for (kind, shape) in kept {
         let ring = if shape.len() == 1 {
             Some(shape[0].clone())
         } else if shape[1..].iter().any(touches)
-            || outside_stretches(&shape[0], &core_edges).len() > 1
+            || outside_stretches(&shape[0], core_edges).len() > 1
         {
             // A part attached along a hole of its own (round a piece of the core, or beside
             // one): its holes are joined to its outline by slits, which makes each stretch of
             // core along a hole one more stretch to cut apart. A part with holes attached
             // along several stretches of its outline is opened the same way, to be cut apart.
-            slit_open(&shape[0], &shape[1..], &core_edges)
+            slit_open(&shape[0], &shape[1..], core_edges)
         } else {
             None
         };
         match ring {
             Some(r) => pieces.extend(
-                cut_apart(&r, &core_edges, &pinches)
+                cut_apart(&r, core_edges, pinches)
                     .into_iter()
                     .map(|r| (kind, vec![r])),
             ),
             None => pieces.push((kind, shape.clone())),
         }
     }
-    // A piece bounded by the core all round but not by one whole ring of it (a gap closed off
-    // between components of the core that touch, or a hole pinched open onto the outline): no
-    // stretch of it moves with a core ring. It grows from, or shrinks to, a point inside it,
-    // as an island.
+    pieces
+}
+
+/// The pieces split into those closed off and the rest. A piece bounded by the core all round
+/// but not by one whole ring of it (a gap closed off between components of the core that
+/// touch, or a hole pinched open onto the outline) has no stretch that moves with a core ring:
+/// it grows from, or shrinks to, a point inside it, as an island.
+#[allow(clippy::type_complexity)]
+fn closed_off(
+    pieces: Vec<(PartKind, Vec<Ring>)>,
+    core_rings: &[&Ring],
+) -> (Vec<(PartKind, Vec<Ring>)>, Vec<(PartKind, Vec<Ring>)>) {
     let ring_of: HashMap<(Key, Key), usize> = core_rings
         .iter()
         .enumerate()
@@ -258,120 +345,129 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             .collect();
         let rings: HashSet<usize> = on.iter().copied().collect();
         // All round on the core, and not just one whole ring of it (a hole of the core that
-        // the part fills, handled below): on several rings, or on part of one (a hole of one
-        // shape pinched open onto the core's outline where the other's outline touches it).
+        // the part fills, handled by `attach_whole`): on several rings, or on part of one (a
+        // hole of one shape pinched open onto the core's outline where the other's outline
+        // touches it).
         shape.len() == 1
             && on.len() == r.len()
             && (rings.len() > 1 || rings.iter().all(|&k| r.len() < core_rings[k].len()))
     };
-    let (gaps, pieces): (Vec<_>, Vec<_>) = pieces.into_iter().partition(|(_, s)| closed_off(s));
-    let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
-    // Every edge of every part outline (holes included), by owner.
+    pieces.into_iter().partition(|(_, s)| closed_off(s))
+}
+
+/// For every edge of every core ring, in ring order, the part that owns it (whose outline,
+/// holes included, has it), if any.
+fn owners(core_rings: &[&Ring], all: &[(PartKind, &Vec<Ring>)]) -> Vec<Vec<Option<usize>>> {
     let mut owner: HashMap<(Key, Key), usize> = HashMap::default();
     for (i, (_, shape)) in all.iter().enumerate() {
         for ring in shape.iter() {
             owner.extend(edge_keys(ring).map(|e| (e, i)));
         }
     }
-    let labels: Vec<Vec<Option<usize>>> = core_rings
+    core_rings
         .iter()
         .map(|r| edge_keys(r).map(|e| owner.get(&e).copied()).collect())
-        .collect();
-    let whole = |k: usize| {
-        labels[k]
-            .first()
-            .copied()
-            .flatten()
-            .filter(|_| labels[k].windows(2).all(|w| w[0] == w[1]))
-    };
-    // One shape inside the other: the only core ring is owned whole by a ring-shaped part.
-    if ov.core.len() == 1
-        && ov.core[0].len() == 1
-        && all.len() == 1
-        && all[0].1.len() == 2
-        && whole(0).is_some()
-    {
-        if nested {
-            return Ok(nested_layout(core_rings[0], &all[0].1[0], all[0].0));
+        .collect()
+}
+
+impl Layout {
+    /// No outlines.
+    fn empty() -> Layout {
+        Layout {
+            rings: Vec::new(),
+            parts: Vec::new(),
+            islands: Vec::new(),
         }
-        return Err(Error::NoCrossing(
-            "one shape lies inside the other without their outlines crossing".into(),
-        ));
     }
-    let mut layout = Layout {
-        rings: Vec::new(),
-        parts: Vec::new(),
-        islands: Vec::new(),
-    };
-    let mut used = vec![0usize; all.len()];
-    for (k, ring) in core_rings.iter().enumerate() {
-        if let Some(i) = whole(k) {
-            let (kind, shape) = all[i];
-            // The part's outline is this ring itself (not an outline that runs round it and
-            // touches itself where it joins it).
-            let edges = core_ring_edges(ring);
-            let o = &shape[0];
-            let outer_is_ring = o.len() == ring.len() && edge_keys(o).all(|e| edges.contains(&e));
-            used[i] += 1;
-            if outer_is_ring && shape.len() > 1 {
-                // A part that fills a hole of the core round a hole of its own (a dot inside a
-                // larger hole): it grows from the whole core ring in to its hole, or sinks
-                // from its hole out to the ring, opened along the shortest slit between them.
-                // (As an island its hole would be filled at the end where it is whole.)
-                let (part, mut run) = slit_part(ring, &shape[1], &shape[2..], kind);
-                layout.parts.push(part);
-                run.border = Border::Part(layout.parts.len() - 1);
-                layout.rings.push(Outline::Core(vec![run]));
-            } else if outer_is_ring {
-                // A part that fills a hole of the core: its outline is this whole ring.
-                let present_at_start = kind == PartKind::Grown;
-                let mut chain = (*ring).clone();
-                chain.push(ring[0]);
-                let mut r = splice_holes(chain, &shape[1..], signed_area(ring));
-                r.pop();
-                layout.islands.push(Island {
-                    kind,
-                    ring: r,
-                    present_at_start,
-                });
-                layout.rings.push(Outline::Island(layout.islands.len() - 1));
-            } else {
-                // The core ring is a hole of the part: the part is cut open along a slit.
-                if !nested {
-                    return Err(Error::NoCrossing(
-                        "one shape lies inside the other without their outlines crossing".into(),
-                    ));
-                }
-                let others: Vec<Ring> = shape[1..]
-                    .iter()
-                    .filter(|h| !core_ring_edges(ring).contains(&edge_key(h[0], h[1])))
-                    .cloned()
-                    .collect();
-                let (part, mut run) = match pinch(ring, &shape[0]) {
-                    // The part's outline runs round the core ring itself, touching itself at one
-                    // vertex: the core ring is attached whole, from that vertex round to it.
-                    Some(v) => {
-                        let n = ring.len();
-                        let c_in: Vec<Point> = (0..=n).map(|k| ring[(v + k) % n]).collect();
-                        let mut c_out = outer_chain(&shape[0], &c_in, &core_edges)?;
-                        if !others.is_empty() {
-                            c_out = splice_holes(c_out, &others, signed_area(&shape[0]));
-                        }
-                        let run = Run {
-                            border: Border::Part(0),
-                            chain: c_in.clone(),
-                        };
-                        (Part { kind, c_out, c_in }, run)
-                    }
-                    None => slit_part(ring, &shape[0], &others, kind),
-                };
-                layout.parts.push(part);
-                run.border = Border::Part(layout.parts.len() - 1);
-                layout.rings.push(Outline::Core(vec![run]));
+
+    /// Adds an island and its outline.
+    fn push_island(&mut self, kind: PartKind, ring: Ring, present_at_start: bool) {
+        self.islands.push(Island {
+            kind,
+            ring,
+            present_at_start,
+        });
+        self.rings.push(Outline::Island(self.islands.len() - 1));
+    }
+
+    /// Adds a part attached along the whole core ring `ring`, with the outline of that ring.
+    fn push_whole(&mut self, part: Part, mut run: Run) {
+        self.parts.push(part);
+        run.border = Border::Part(self.parts.len() - 1);
+        self.rings.push(Outline::Core(vec![run]));
+    }
+
+    /// Adds the core ring `ring`, owned whole by the part `shape`: a hole of the core that the
+    /// part fills (an island, or a part opened along a slit when the part has a hole of its
+    /// own), or a hole of the part (the part cut open along a slit; an error unless `nested`).
+    fn attach_whole(
+        &mut self,
+        ring: &Ring,
+        kind: PartKind,
+        shape: &[Ring],
+        core_edges: &HashSet<(Key, Key)>,
+        nested: bool,
+    ) -> Result<()> {
+        // The part's outline is this ring itself (not an outline that runs round it and
+        // touches itself where it joins it).
+        let edges = core_ring_edges(ring);
+        let o = &shape[0];
+        let outer_is_ring = o.len() == ring.len() && edge_keys(o).all(|e| edges.contains(&e));
+        if outer_is_ring && shape.len() > 1 {
+            // A part that fills a hole of the core round a hole of its own (a dot inside a
+            // larger hole): it grows from the whole core ring in to its hole, or sinks
+            // from its hole out to the ring, opened along the shortest slit between them.
+            // (As an island its hole would be filled at the end where it is whole.)
+            let (part, run) = slit_part(ring, &shape[1], &shape[2..], kind);
+            self.push_whole(part, run);
+        } else if outer_is_ring {
+            // A part that fills a hole of the core: its outline is this whole ring.
+            let r = spliced_ring(ring, &shape[1..], signed_area(ring));
+            self.push_island(kind, r, kind == PartKind::Grown);
+        } else {
+            // The core ring is a hole of the part: the part is cut open along a slit.
+            if !nested {
+                return Err(nested_error());
             }
-            continue;
+            let others: Vec<Ring> = shape[1..]
+                .iter()
+                .filter(|h| !core_ring_edges(ring).contains(&edge_key(h[0], h[1])))
+                .cloned()
+                .collect();
+            let (part, run) = match pinch(ring, &shape[0]) {
+                // The part's outline runs round the core ring itself, touching itself at one
+                // vertex: the core ring is attached whole, from that vertex round to it.
+                Some(v) => {
+                    let n = ring.len();
+                    let c_in: Vec<Point> = (0..=n).map(|k| ring[(v + k) % n]).collect();
+                    let mut c_out = outer_chain(&shape[0], &c_in, core_edges)?;
+                    if !others.is_empty() {
+                        c_out = splice_holes(c_out, &others, signed_area(&shape[0]));
+                    }
+                    let run = Run {
+                        border: Border::Part(0),
+                        chain: c_in.clone(),
+                    };
+                    (Part { kind, c_out, c_in }, run)
+                }
+                None => slit_part(ring, &shape[0], &others, kind),
+            };
+            self.push_whole(part, run);
         }
-        let mut runs = split_runs(ring, &labels[k])?;
+        Ok(())
+    }
+
+    /// Adds the core ring `ring` as runs, cut where the owner of its edges (`labels`) changes:
+    /// each run a part owns is that part's C_in (counted in `used`).
+    fn attach_runs(
+        &mut self,
+        ring: &Ring,
+        labels: &[Option<usize>],
+        all: &[(PartKind, &Vec<Ring>)],
+        used: &mut [usize],
+        core_edges: &HashSet<(Key, Key)>,
+    ) -> Result<()> {
+        let mut runs = split_runs(ring, labels)?;
         for r in runs.iter_mut() {
             if let Border::Part(i) = r.border {
                 used[i] += 1;
@@ -382,53 +478,24 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
                         "a part around a piece of the overlap is not supported yet".into(),
                     ));
                 }
-                let mut c_out = outer_chain(&shape[0], &r.chain, &core_edges)?;
+                let mut c_out = outer_chain(&shape[0], &r.chain, core_edges)?;
                 if shape.len() > 1 {
                     // A hole of the part is C_out too: joined to it by a slit.
                     let sense = signed_area(&c_out)
                         + signed_area(&r.chain.iter().rev().copied().collect::<Vec<_>>());
                     c_out = splice_holes(c_out, &shape[1..], sense);
                 }
-                layout.parts.push(Part {
+                self.parts.push(Part {
                     kind,
                     c_out,
                     c_in: r.chain.clone(),
                 });
-                r.border = Border::Part(layout.parts.len() - 1);
+                r.border = Border::Part(self.parts.len() - 1);
             }
         }
-        layout.rings.push(Outline::Core(runs));
+        self.rings.push(Outline::Core(runs));
+        Ok(())
     }
-    for (kind, shape) in gaps {
-        layout.islands.push(Island {
-            kind,
-            ring: shape[0].clone(),
-            present_at_start: kind == PartKind::Absorbed,
-        });
-        layout.rings.push(Outline::Island(layout.islands.len() - 1));
-    }
-    for (i, &(kind, shape)) in all.iter().enumerate() {
-        match used[i] {
-            0 => {
-                // An island: a component of A or B that does not touch the core; its holes are
-                // joined to its outline by slits.
-                let present_at_start = kind == PartKind::Absorbed;
-                let mut chain = shape[0].clone();
-                chain.push(shape[0][0]);
-                let mut ring = splice_holes(chain, &shape[1..], signed_area(&shape[0]));
-                ring.pop();
-                layout.islands.push(Island { kind, ring, present_at_start });
-                layout.rings.push(Outline::Island(layout.islands.len() - 1));
-            }
-            1 => {}
-            n => {
-                return Err(Error::Unsupported(format!(
-                    "a part touches the overlap along {n} separate stretches; this version needs each part attached once"
-                )))
-            }
-        }
-    }
-    Ok(layout)
 }
 
 /// One shape inside the other: the part is a ring around the core. It is cut open along a slit,
