@@ -33,6 +33,7 @@ pub mod align;
 pub mod chains;
 pub mod distance;
 pub mod error;
+mod explain;
 pub mod geometry;
 pub mod input;
 pub mod merge;

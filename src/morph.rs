@@ -3,7 +3,7 @@
 use crate::align::{self, Alignment, Motion};
 use crate::chains::{self, Layout, Part};
 use crate::distance::{self, Matching};
-use crate::error::{Error, Result};
+use crate::error::{End, Error, NoCrossing, Result, Unsupported};
 use crate::geometry::centre::{centroid, pole};
 use crate::geometry::similarity::Similarity;
 use crate::geometry::untangle::untangle;
@@ -216,11 +216,11 @@ impl Morph {
                         options.density = Density::Points(2 * n);
                     }
                 }
-                Some((share, name)) if share > END_TOLERANCE => {
-                    return Err(Error::Unsupported(format!(
-                        "this pair cannot be morphed exactly yet: the {name} would be off by {:.1} % of its area",
-                        100.0 * share
-                    )));
+                Some((share, end)) if share > END_TOLERANCE => {
+                    return Err(Error::Unsupported {
+                        pair: None,
+                        reason: Unsupported::EndOff { end, share },
+                    });
                 }
                 _ => return Ok(morph),
             }
@@ -249,7 +249,12 @@ impl Morph {
             Some(_) => Vec2::ZERO,
             None => options.offset.unwrap_or(Vec2::ZERO),
         };
-        let overlap = |b: &Region| overlap_with_core(a, b, options.core).map_err(Error::Usage);
+        let overlap = |b: &Region| {
+            overlap_with_core(a, b, options.core).map_err(|message| Error::Invalid {
+                setting: "core",
+                message,
+            })
+        };
         let mut ov = overlap(&translated(b, offset))?;
         if ov.core.is_empty()
             && !a.is_empty()
@@ -279,9 +284,10 @@ impl Morph {
             .map_or(0.0, |r| r.width().hypot(r.height()));
         let min_width = (4.0 * crate::geometry::flatten::tolerance_for(diag)).min(0.25 * spacing);
         if ov.core.is_empty() && offset != Vec2::ZERO && options.offset.is_none() {
-            return Err(Error::NoCrossing(
-                "the shapes do not overlap, even centroid on centroid or pole on pole; choose where they meet with --offset DX,DY".into(),
-            ));
+            return Err(Error::NoCrossing {
+                pair: None,
+                reason: NoCrossing::ApartEvenMoved,
+            });
         }
         let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
         let sampling = Sampling::new(&layout, spacing);
@@ -330,10 +336,13 @@ impl Morph {
     /// The end frame farthest from its input, as the share of the input's area it misses or
     /// adds, and which end it is (`None` when neither end has an area to trace). A morph
     /// beyond [`END_TOLERANCE`] is refused: a wrong animation is worse than a clear error.
-    fn end_error(&self) -> Option<(f64, &'static str)> {
+    fn end_error(&self) -> Option<(f64, End)> {
         use crate::geometry::polygon::region_area;
         use i_overlay::core::overlay_rule::OverlayRule;
-        let ends = [(0.0, &self.a, "source"), (1.0, &self.b, "destination")];
+        let ends = [
+            (0.0, &self.a, End::Source),
+            (1.0, &self.b, End::Destination),
+        ];
         // Share of each end's target area that the end frame misses or adds; both cores.
         let offs: Vec<Option<f64>> = ends
             .par_iter()
@@ -347,7 +356,7 @@ impl Morph {
             })
             .collect();
         // The first end past the tolerance is told, as before, else the worse one.
-        let both: Vec<(f64, &'static str)> = ends
+        let both: Vec<(f64, End)> = ends
             .iter()
             .zip(offs)
             .filter_map(|(&(_, _, name), off)| off.map(|o| (o, name)))

@@ -77,9 +77,10 @@ pub(crate) fn spacing(a: &Region, b: &Region, density: Density) -> Result<f64> {
         Density::Points(n) => len / n.max(8) as f64,
     };
     if !(s.is_finite() && s > 0.0) {
-        return Err(Error::Usage(format!(
-            "spacing must be a positive number, got {s}"
-        )));
+        return Err(Error::Invalid {
+            setting: "spacing",
+            message: format!("spacing must be a positive number, got {s}"),
+        });
     }
     Ok(s.max(len / 1.0e6))
 }

@@ -71,12 +71,7 @@ impl Scene {
     /// Morphs the shapes of the two documents paired by `pairing`. An error about the pair
     /// (no crossing when strict, a morph that cannot be made exactly) names both documents.
     pub fn morph_paired(&self, options: &Options, pairing: Pairing) -> Result<Morphed> {
-        let pair = format!("{} -> {}", self.a.path.display(), self.b.path.display());
-        let name = |e: Error| match e {
-            Error::NoCrossing(m) => Error::NoCrossing(format!("{pair}: {m}")),
-            Error::Unsupported(m) => Error::Unsupported(format!("{pair}: {m}")),
-            other => other,
-        };
+        let name = |e: Error| e.for_pair(&self.a.path, &self.b.path);
         let layers = input::pairs(&self.a, &self.b, pairing)
             .into_iter()
             .map(|(ra, rb, fills)| Ok((Morph::new(&ra, &rb, options).map_err(name)?, fills)))

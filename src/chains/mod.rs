@@ -4,7 +4,7 @@
 //! move), and stretches it shares with one part (that part's C_in). Each part's boundary is cut
 //! at its two intersection vertices v_I0, v_I1 into C_in and C_out.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, NoCrossing, Result, Unsupported};
 use crate::geometry::point_key as key;
 use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Ring};
@@ -177,9 +177,10 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
             }
             1 => {}
             n => {
-                return Err(Error::Unsupported(format!(
-                    "a part touches the overlap along {n} separate stretches; this version needs each part attached once"
-                )))
+                return Err(Error::Unsupported {
+                    pair: None,
+                    reason: Unsupported::Stretches(n),
+                })
             }
         }
     }
@@ -188,7 +189,10 @@ pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout>
 
 /// The error for one shape inside the other when that is not morphed through a slit.
 fn nested_error() -> Error {
-    Error::NoCrossing("one shape lies inside the other without their outlines crossing".into())
+    Error::NoCrossing {
+        pair: None,
+        reason: NoCrossing::Nested,
+    }
 }
 
 /// `outer` closed, its `holes` joined to it by slits (see `splice_holes`, `sense` the
@@ -205,7 +209,10 @@ fn spliced_ring(outer: &Ring, holes: &[Ring], sense: f64) -> Ring {
 /// points (an error when both sides have shapes: they do not overlap).
 fn apart_layout(ov: &Overlap) -> Result<Layout> {
     if !(ov.absorbed.is_empty() || ov.grown.is_empty()) {
-        return Err(Error::NoCrossing("the shapes do not overlap".into()));
+        return Err(Error::NoCrossing {
+            pair: None,
+            reason: NoCrossing::Apart,
+        });
     }
     let mut layout = Layout::empty();
     for (kind, shape) in every_part(ov) {
@@ -474,9 +481,10 @@ impl Layout {
                 let (kind, shape) = all[i];
                 let is_core = |h: &Ring| core_edges.contains(&edge_key(h[0], h[1 % h.len()]));
                 if shape[1..].iter().any(is_core) {
-                    return Err(Error::Unsupported(
-                        "a part around a piece of the overlap is not supported yet".into(),
-                    ));
+                    return Err(Error::Unsupported {
+                        pair: None,
+                        reason: Unsupported::AroundOverlap,
+                    });
                 }
                 let mut c_out = outer_chain(&shape[0], &r.chain, core_edges)?;
                 if shape.len() > 1 {
@@ -526,9 +534,7 @@ fn split_runs(core: &Ring, label: &[Option<usize>]) -> Result<Vec<Run>> {
                     chain,
                 }])
             }
-            Some(_) => Err(Error::NoCrossing(
-                "one shape lies inside the other without their outlines crossing".into(),
-            )),
+            Some(_) => Err(nested_error()),
         };
     };
     let mut runs = Vec::new();
@@ -556,8 +562,9 @@ fn outer_chain(
 ) -> Result<Vec<Point>> {
     let n = ring.len();
     let (v0, v1) = (c_in[0], c_in[c_in.len() - 1]);
-    let bad = || {
-        Error::Unsupported("a part's outline could not be cut at its intersection vertices".into())
+    let bad = || Error::Unsupported {
+        pair: None,
+        reason: Unsupported::Uncut,
     };
     // Where the outline passes v_I0 twice (it runs round a core ring and touches itself
     // there), the pass next to C_in's second vertex is the one C_out leaves from; walking from
@@ -666,6 +673,6 @@ mod tests {
     #[test]
     fn disjoint_shapes_are_reported() {
         let o = overlap(&rect(0.0, 0.0, 1.0, 1.0), &rect(5.0, 5.0, 6.0, 6.0));
-        assert!(matches!(layout(&o), Err(Error::NoCrossing(_))));
+        assert!(matches!(layout(&o), Err(Error::NoCrossing { .. })));
     }
 }

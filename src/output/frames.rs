@@ -31,9 +31,14 @@ pub fn render_layers(
 ) -> Result<resvg::tiny_skia::Pixmap> {
     let svg = static_svg_layers(layers, view_box, t, 6);
     let tree = usvg::Tree::from_str(&svg, &usvg::Options::default())
-        .map_err(|e| Error::Unsupported(format!("internal error rendering a frame: {e}")))?;
-    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.0.max(1), size.1.max(1))
-        .ok_or_else(|| Error::Usage(format!("frame size {}x{} is too large", size.0, size.1)))?;
+        .map_err(|e| Error::Internal(format!("rendering a frame: {e}")))?;
+    let mut pixmap =
+        resvg::tiny_skia::Pixmap::new(size.0.max(1), size.1.max(1)).ok_or_else(|| {
+            Error::Invalid {
+                setting: "size",
+                message: format!("frame size {}x{} is too large", size.0, size.1),
+            }
+        })?;
     let s = tree.size();
     let scale = (size.0 as f32 / s.width()).min(size.1 as f32 / s.height());
     let (dx, dy) = (
@@ -69,8 +74,10 @@ pub fn write_frames(
         .map(|(i, x)| {
             let pixmap = render_layers(layers, view_box, easing.apply(x), size)?;
             let path = dir.join(format!("frame-{i:04}.png"));
-            let png = pixmap.encode_png().map_err(|e| {
-                Error::Unsupported(format!("{}: PNG encoding failed: {e}", path.display()))
+            let png = pixmap.encode_png().map_err(|e| Error::Encoding {
+                format: "PNG",
+                path: Some(path.to_path_buf()),
+                reason: e.to_string(),
             })?;
             write_atomic_unsynced(&path, &png)?;
             done();
@@ -119,8 +126,11 @@ pub fn filmstrip(
     cell: u32,
 ) -> Result<resvg::tiny_skia::Pixmap> {
     let w = cell * times.len() as u32;
-    let mut strip = resvg::tiny_skia::Pixmap::new(w.max(1), cell.max(1))
-        .ok_or_else(|| Error::Usage("filmstrip too large".into()))?;
+    let mut strip =
+        resvg::tiny_skia::Pixmap::new(w.max(1), cell.max(1)).ok_or_else(|| Error::Invalid {
+            setting: "size",
+            message: "filmstrip too large".into(),
+        })?;
     strip.fill(resvg::tiny_skia::Color::WHITE);
     for (i, &t) in times.iter().enumerate() {
         let frame = render(morph, view_box, fills, t, (cell, cell))?;

@@ -95,13 +95,19 @@ fn repeats(repeat: Repeat) -> Option<u32> {
 fn check(raster: &Raster) -> Result<(u16, u16)> {
     let (w, h) = raster.size;
     if raster.frames < 2 {
-        return Err(Error::Usage("an animation needs at least 2 frames".into()));
+        return Err(Error::Invalid {
+            setting: "frames",
+            message: "an animation needs at least 2 frames".into(),
+        });
     }
     match (u16::try_from(w), u16::try_from(h)) {
         (Ok(w), Ok(h)) if w > 0 && h > 0 => Ok((w, h)),
-        _ => Err(Error::Usage(format!(
-            "image size {w}x{h} is too large for GIF and APNG (at most 65535 on a side)"
-        ))),
+        _ => Err(Error::Invalid {
+            setting: "size",
+            message: format!(
+                "image size {w}x{h} is too large for GIF and APNG (at most 65535 on a side)"
+            ),
+        }),
     }
 }
 
@@ -122,7 +128,11 @@ pub fn gif(layers: &[Layer], view_box: Rect, raster: &Raster) -> Result<Vec<u8>>
         })
         .collect();
     let mut out = Vec::new();
-    let err = |e: gif::EncodingError| Error::Unsupported(format!("GIF encoding failed: {e}"));
+    let err = |e: gif::EncodingError| Error::Encoding {
+        format: "GIF",
+        path: None,
+        reason: e.to_string(),
+    };
     {
         let mut enc = gif::Encoder::new(&mut out, w, h, &[]).map_err(err)?;
         enc.set_repeat(match repeats(raster.repeat) {
@@ -141,7 +151,11 @@ pub fn gif(layers: &[Layer], view_box: Rect, raster: &Raster) -> Result<Vec<u8>>
 pub fn apng(layers: &[Layer], view_box: Rect, raster: &Raster) -> Result<Vec<u8>> {
     let (w, h) = check(raster)?;
     let rgba = rgba_frames(layers, view_box, raster)?;
-    let err = |e: png::EncodingError| Error::Unsupported(format!("APNG encoding failed: {e}"));
+    let err = |e: png::EncodingError| Error::Encoding {
+        format: "APNG",
+        path: None,
+        reason: e.to_string(),
+    };
     // A delay in milliseconds fits a u16 up to a minute a frame; longer ones in hundredths.
     let per_frame = raster.duration / raster.frames as f64;
     let (num, den) = if per_frame * 1000.0 <= f64::from(u16::MAX) {
