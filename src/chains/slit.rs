@@ -51,14 +51,6 @@ pub(super) fn slit_open(
     holes: &[Ring],
     core_edges: &HashSet<(Key, Key)>,
 ) -> Option<Ring> {
-    use crate::geometry::polygon::segments_cross;
-    // A vertex off the core on both its edges: a slit from it leaves the stretches of core
-    // whole (a slit from a whole core ring has to start on it).
-    let free = |r: &Ring, i: usize| {
-        let n = r.len();
-        !core_edges.contains(&edge_key(r[(i + n - 1) % n], r[i]))
-            && !core_edges.contains(&edge_key(r[i], r[(i + 1) % n]))
-    };
     let mut ring = outline.clone();
     for (k, hole) in holes.iter().enumerate() {
         let mut h = hole.clone();
@@ -79,103 +71,14 @@ pub(super) fn slit_open(
             ring = out;
             continue;
         }
-        let (ring_free, h_free): (Vec<bool>, Vec<bool>) = (
-            (0..ring.len()).map(|i| free(&ring, i)).collect(),
-            (0..h.len()).map(|j| free(&h, j)).collect(),
-        );
-        let any_free = |v: &[bool]| v.iter().any(|&f| f);
-        let (need_i, need_j) = (any_free(&ring_free), any_free(&h_free));
-        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
-        for (i, p) in ring.iter().enumerate() {
-            if need_i && !ring_free[i] {
-                continue;
-            }
-            for (j, q) in h.iter().enumerate() {
-                if need_j && !h_free[j] {
-                    continue;
-                }
-                pairs.push((p.distance_squared(*q), i, j));
-            }
-        }
-        let take = pairs.len().min(8);
-        if take == 0 {
-            return None;
-        }
-        let clear = |a: Point, b: Point| {
-            std::iter::once(&ring)
-                .chain(holes[k..].iter())
-                .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
-        };
-        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
-        let mut nearest = pairs[..take].to_vec();
-        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // Where the eight shortest are all blocked (a hole deep in a bay of the outline), the
-        // next shortest, up to a few hundred.
-        let found = nearest
-            .iter()
-            .find(|&&(_, i, j)| clear(ring[i], h[j]))
-            .copied()
-            .or_else(|| {
-                pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-                pairs
-                    .iter()
-                    .skip(take)
-                    .take(SLIT_TRIES)
-                    .find(|&&(_, i, j)| clear(ring[i], h[j]))
-                    .copied()
-            });
-        // And where every slit between vertices off the core is blocked, any vertices.
-        let found = found.or_else(|| {
-            if !(need_i || need_j) {
-                return None;
-            }
-            let mut all: Vec<(f64, usize, usize)> = (0..ring.len())
-                .flat_map(|i| (0..h.len()).map(move |j| (i, j)))
-                .map(|(i, j)| (ring[i].distance_squared(h[j]), i, j))
-                .collect();
-            all.sort_by(|a, b| a.0.total_cmp(&b.0));
-            all.into_iter()
-                .take(SLIT_TRIES)
-                .find(|&(_, i, j)| clear(ring[i], h[j]))
-        });
-        let (_, mut i, mut j) = found?;
+        let rest = &holes[k..];
+        let (mut i, mut j) = shortest_slit(&ring, &h, rest, core_edges)?;
         // A slit from the foot of an earlier one (on an outline with few vertices, the same
         // nearest corner for every hole) leaves pieces of no width between them that no cut
         // can part: a slit to the nearest point of an edge off the core is taken instead.
         let at = key(ring[i]);
         if ring.iter().filter(|p| key(**p) == at).count() > 1 {
-            let n = ring.len();
-            // Not on an earlier slit either: the ring runs along it both ways.
-            let directed: HashSet<(Key, Key)> = (0..n)
-                .map(|e| (key(ring[e]), key(ring[(e + 1) % n])))
-                .collect();
-            let mut feet: Vec<(f64, usize, usize, Point)> = Vec::new();
-            for e in 0..n {
-                let (a, b) = (ring[e], ring[(e + 1) % n]);
-                let len2 = (b - a).hypot2();
-                if len2 == 0.0
-                    || core_edges.contains(&edge_key(a, b))
-                    || directed.contains(&(key(b), key(a)))
-                {
-                    continue;
-                }
-                for (jj, q) in h.iter().enumerate() {
-                    if need_j && !h_free[jj] {
-                        continue;
-                    }
-                    let u = crate::geometry::polygon::segment_share(*q, a, b);
-                    if u > 1e-6 && u < 1.0 - 1e-6 {
-                        let f = a + (b - a) * u;
-                        feet.push((f.distance_squared(*q), e, jj, f));
-                    }
-                }
-            }
-            feet.sort_by(|x, y| x.0.total_cmp(&y.0));
-            if let Some(&(_, e, jj, f)) = feet
-                .iter()
-                .take(SLIT_TRIES)
-                .find(|&&(_, _, jj, f)| clear(f, h[jj]))
-            {
+            if let Some((e, jj, f)) = slit_to_edge(&ring, &h, rest, core_edges) {
                 ring.insert(e + 1, f);
                 (i, j) = (e + 1, jj);
             }
@@ -186,6 +89,136 @@ pub(super) fn slit_open(
         ring = out;
     }
     Some(ring)
+}
+
+/// For each vertex of `r`, whether it is off the core on both its edges: a slit from it leaves
+/// the stretches of core whole (a slit from a whole core ring has to start on it).
+fn free_vertices(r: &Ring, core_edges: &HashSet<(Key, Key)>) -> Vec<bool> {
+    let n = r.len();
+    (0..n)
+        .map(|i| {
+            !core_edges.contains(&edge_key(r[(i + n - 1) % n], r[i]))
+                && !core_edges.contains(&edge_key(r[i], r[(i + 1) % n]))
+        })
+        .collect()
+}
+
+/// Whether the segment `a`–`b` crosses no edge of `ring` or of the holes `rest`.
+fn clear(a: Point, b: Point, ring: &Ring, rest: &[Ring]) -> bool {
+    use crate::geometry::polygon::segments_cross;
+    std::iter::once(ring)
+        .chain(rest.iter())
+        .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
+}
+
+/// The shortest clear slit from a vertex `i` of `ring` to a vertex `j` of the hole `h` (of the
+/// eight shortest, else of the next [`SLIT_TRIES`]), between vertices off the core where each
+/// has some, else between any vertices.
+fn shortest_slit(
+    ring: &Ring,
+    h: &Ring,
+    rest: &[Ring],
+    core_edges: &HashSet<(Key, Key)>,
+) -> Option<(usize, usize)> {
+    let (ring_free, h_free) = (
+        free_vertices(ring, core_edges),
+        free_vertices(h, core_edges),
+    );
+    let any_free = |v: &[bool]| v.iter().any(|&f| f);
+    let (need_i, need_j) = (any_free(&ring_free), any_free(&h_free));
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
+    for (i, p) in ring.iter().enumerate() {
+        if need_i && !ring_free[i] {
+            continue;
+        }
+        for (j, q) in h.iter().enumerate() {
+            if need_j && !h_free[j] {
+                continue;
+            }
+            pairs.push((p.distance_squared(*q), i, j));
+        }
+    }
+    let take = pairs.len().min(8);
+    if take == 0 {
+        return None;
+    }
+    let clear = |a: Point, b: Point| clear(a, b, ring, rest);
+    pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
+    let mut nearest = pairs[..take].to_vec();
+    nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Where the eight shortest are all blocked (a hole deep in a bay of the outline), the
+    // next shortest, up to a few hundred.
+    let found = nearest
+        .iter()
+        .find(|&&(_, i, j)| clear(ring[i], h[j]))
+        .copied()
+        .or_else(|| {
+            pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            pairs
+                .iter()
+                .skip(take)
+                .take(SLIT_TRIES)
+                .find(|&&(_, i, j)| clear(ring[i], h[j]))
+                .copied()
+        });
+    // And where every slit between vertices off the core is blocked, any vertices.
+    let found = found.or_else(|| {
+        if !(need_i || need_j) {
+            return None;
+        }
+        let mut all: Vec<(f64, usize, usize)> = (0..ring.len())
+            .flat_map(|i| (0..h.len()).map(move |j| (i, j)))
+            .map(|(i, j)| (ring[i].distance_squared(h[j]), i, j))
+            .collect();
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        all.into_iter()
+            .take(SLIT_TRIES)
+            .find(|&(_, i, j)| clear(ring[i], h[j]))
+    });
+    found.map(|(_, i, j)| (i, j))
+}
+
+/// The shortest clear slit from a vertex `jj` of the hole `h` (off the core where it has
+/// some) to a point `f` inside an edge `e` of `ring` that is off the core and on no earlier
+/// slit (the ring runs along those both ways).
+fn slit_to_edge(
+    ring: &Ring,
+    h: &Ring,
+    rest: &[Ring],
+    core_edges: &HashSet<(Key, Key)>,
+) -> Option<(usize, usize, Point)> {
+    let h_free = free_vertices(h, core_edges);
+    let need_j = h_free.iter().any(|&f| f);
+    let n = ring.len();
+    let directed: HashSet<(Key, Key)> = (0..n)
+        .map(|e| (key(ring[e]), key(ring[(e + 1) % n])))
+        .collect();
+    let mut feet: Vec<(f64, usize, usize, Point)> = Vec::new();
+    for e in 0..n {
+        let (a, b) = (ring[e], ring[(e + 1) % n]);
+        let len2 = (b - a).hypot2();
+        if len2 == 0.0
+            || core_edges.contains(&edge_key(a, b))
+            || directed.contains(&(key(b), key(a)))
+        {
+            continue;
+        }
+        for (jj, q) in h.iter().enumerate() {
+            if need_j && !h_free[jj] {
+                continue;
+            }
+            let u = crate::geometry::polygon::segment_share(*q, a, b);
+            if u > 1e-6 && u < 1.0 - 1e-6 {
+                let f = a + (b - a) * u;
+                feet.push((f.distance_squared(*q), e, jj, f));
+            }
+        }
+    }
+    feet.sort_by(|x, y| x.0.total_cmp(&y.0));
+    feet.iter()
+        .take(SLIT_TRIES)
+        .find(|&&(_, _, jj, f)| clear(f, h[jj], ring, rest))
+        .map(|&(_, e, jj, f)| (e, jj, f))
 }
 
 /// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
