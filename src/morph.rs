@@ -4,13 +4,12 @@ use crate::align::{self, Alignment, Motion};
 use crate::chains::{self, Layout, Part};
 use crate::distance::{self, Matching};
 use crate::error::{End, Error, NoCrossing, Result, Unsupported};
-use crate::geometry::centre::{centroid, pole};
 use crate::geometry::similarity::Similarity;
 use crate::geometry::untangle::untangle;
 use crate::geometry::Point;
-use crate::geometry::{translated, Region, Ring};
+use crate::geometry::{Region, Ring};
 use crate::merge::{self, Track};
-use crate::overlap::{overlap_with_core, CoreChoice, Overlap};
+use crate::overlap::{meet, CoreChoice, Overlap};
 use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
 pub use crate::resample::Density;
@@ -245,38 +244,12 @@ impl Morph {
         };
         // Where the shapes do not overlap, the destination is moved onto the source for the
         // morph (centroid on centroid, or by the caller's offset) and the move is undone over time.
-        let mut offset = match motion {
+        let given = match motion {
             Some(_) => Vec2::ZERO,
             None => options.offset.unwrap_or(Vec2::ZERO),
         };
-        let overlap = |b: &Region| {
-            overlap_with_core(a, b, options.core).map_err(|message| Error::Invalid {
-                setting: "core",
-                message,
-            })
-        };
-        let mut ov = overlap(&translated(b, offset))?;
-        if ov.core.is_empty()
-            && !a.is_empty()
-            && !b.is_empty()
-            && options.offset.is_none()
-            && motion.is_none()
-            && !options.strict
-        {
-            offset = centroid(a) - centroid(b);
-            ov = overlap(&translated(b, offset))?;
-            // Centroids can fall outside their shapes (a ring round the other shape, say);
-            // poles never do, so pole on pole always overlaps.
-            if ov.core.is_empty() {
-                // Of the poles, the ones nearest each other: the least move.
-                if let Some(pa) = pole(a, centroid(b)) {
-                    if let Some(pb) = pole(b, pa) {
-                        offset = pa - pb;
-                        ov = overlap(&translated(b, offset))?;
-                    }
-                }
-            }
-        }
+        let search = options.offset.is_none() && motion.is_none() && !options.strict;
+        let (ov, offset) = meet(a, b, given, search, options.core)?;
         let spacing = resample::spacing(a, b, options.density)?;
         // Slivers are as thin as flattening error: a few times its tolerance, at most a quarter
         // of the spacing.

@@ -3,7 +3,10 @@
 //! All three come from one i_overlay graph built with the exact (i64) engine and with collinear
 //! points kept, so a vertex shared by the core and a part is the same `f64` pair in both.
 
+use crate::error::Error;
+use crate::geometry::centre::{centroid, pole};
 use crate::geometry::polygon::shape_area;
+use crate::geometry::translated;
 use crate::geometry::Point;
 use crate::geometry::{region_from_xy, region_to_xy, Region};
 use i_overlay::core::extract::BooleanExtractionBuffer;
@@ -13,6 +16,7 @@ use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::i_float::adapter::FloatPointAdapter;
+use kurbo::Vec2;
 
 /// The overlap of two regions and what lies outside it.
 #[derive(Clone, Debug)]
@@ -70,6 +74,43 @@ impl std::str::FromStr for CoreChoice {
 /// Computes core, absorbed and grown parts of `a` morphing into `b`.
 pub fn overlap(a: &Region, b: &Region) -> Overlap {
     overlap_with_core(a, b, CoreChoice::All).expect("every overlap has all its components")
+}
+
+/// The overlap of `a` with `b` moved by `offset`, and that offset. Where they do not overlap
+/// and `search` says the caller left the placement free, `b` is moved centroid on centroid
+/// instead, and where that does not overlap either, pole on pole (see
+/// [`crate::geometry::centre::pole`]). An error names a core choice that picks no component.
+pub(crate) fn meet(
+    a: &Region,
+    b: &Region,
+    offset: Vec2,
+    search: bool,
+    core: CoreChoice,
+) -> Result<(Overlap, Vec2), Error> {
+    let overlap = |offset: Vec2| {
+        overlap_with_core(a, &translated(b, offset), core).map_err(|message| Error::Invalid {
+            setting: "core",
+            message,
+        })
+    };
+    let mut ov = overlap(offset)?;
+    let mut offset = offset;
+    if ov.core.is_empty() && !a.is_empty() && !b.is_empty() && search {
+        offset = centroid(a) - centroid(b);
+        ov = overlap(offset)?;
+        // Centroids can fall outside their shapes (a ring round the other shape, say);
+        // poles never do, so pole on pole always overlaps.
+        if ov.core.is_empty() {
+            // Of the poles, the ones nearest each other: the least move.
+            if let Some(pa) = pole(a, centroid(b)) {
+                if let Some(pb) = pole(b, pa) {
+                    offset = pa - pb;
+                    ov = overlap(offset)?;
+                }
+            }
+        }
+    }
+    Ok((ov, offset))
 }
 
 /// Like [`overlap`], with the core chosen among the components of A ∩ B: the parts are then
