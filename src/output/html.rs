@@ -9,6 +9,12 @@ use super::smil::{Animation, Layer, Repeat, Written};
 use kurbo::Rect;
 use std::fmt::Write;
 
+/// The page's style sheet (the morph's own rules follow it).
+const STYLE: &str = include_str!("preview/preview.css");
+
+/// The page's controls: scrub, play and pause, loop, the keyframe shown.
+const SCRIPT: &str = include_str!("preview/preview.js");
+
 /// One input shown beside the morph: a name and its SVG text.
 pub type Input<'a> = (&'a str, &'a str);
 
@@ -67,13 +73,7 @@ pub fn preview(
 <meta charset="utf-8">
 <title>svgmorph: {from} → {to}</title>
 <style>
-body {{ font: 14px system-ui, sans-serif; margin: 24px; color: #222; }}
-.row {{ display: flex; gap: 24px; align-items: flex-start; flex-wrap: wrap; }}
-figure {{ margin: 0; text-align: center; }}
-figure img, .morph {{ width: 256px; height: 256px; border: 1px solid #ddd; background: #fff; }}
-.controls {{ margin-top: 16px; display: flex; gap: 12px; align-items: center; }}
-input[type=range] {{ width: 320px; }}
-{css}</style>
+{STYLE}{css}</style>
 </head>
 <body>
 <div class="row">
@@ -90,48 +90,8 @@ input[type=range] {{ width: 320px; }}
 <script>
 const duration = {ms};
 const times = [{times}];
-const animations = () => Array.from(document.querySelectorAll('.morph path')).flatMap(p => p.getAnimations());
-const play = document.getElementById('play');
-const scrub = document.getElementById('scrub');
-const loop = document.getElementById('loop');
-const frame = document.getElementById('frame');
-let playing = true;
-function show(x) {{
-  let k = 0;
-  while (k + 1 < times.length && times[k + 1] <= x + 1e-9) k++;
-  frame.textContent = 'keyframe ' + (k + 1) + ' of ' + times.length;
-}}
-play.onclick = () => {{
-  playing = !playing;
-  animations().forEach(a => playing ? a.play() : a.pause());
-  play.textContent = playing ? 'Pause' : 'Play';
-}};
-scrub.oninput = () => {{
-  playing = false;
-  play.textContent = 'Play';
-  const x = scrub.value / 1000;
-  // The very end of the last play: at the duration itself a looping animation has begun its
-  // next play and would show the first keyframe.
-  animations().forEach(a => {{ a.pause(); a.currentTime = Math.min(x, 0.999999) * duration; }});
-  show(x);
-}};
-loop.onchange = () => animations().forEach(a => {{
-  a.effect.updateTiming({{ iterations: loop.checked ? Infinity : {plays} }});
-  if (playing) a.play();
-}});
-loop.onchange();
-function tick() {{
-  const a = animations()[0];
-  if (a && playing) {{
-    const t = Number(a.currentTime) || 0;
-    const x = a.playState === 'finished' ? 1 : (t % duration) / duration;
-    scrub.value = Math.round(x * 1000);
-    show(x);
-  }}
-  requestAnimationFrame(tick);
-}}
-requestAnimationFrame(tick);
-</script>
+const plays = {plays};
+{SCRIPT}</script>
 </body>
 </html>
 "#,

@@ -14,6 +14,7 @@
 
 use super::smil::{fill_at, keyframes, Animation, Layer, Repeat};
 use crate::geometry::Ring;
+use crate::input::Paint;
 use crate::Morph;
 use kurbo::Rect;
 use serde_json::{json, Value};
@@ -48,38 +49,6 @@ pub fn lottie(layers: &[Layer], view_box: Rect, anim: &Animation, fps: f64) -> V
     // destination: the morph runs from frame 0 to it.
     let frames = (anim.duration * fps).max(2.0);
     let at = times(&keys.times, frames - 1.0);
-    let place = |ring: &Ring| -> Value {
-        let v: Vec<Value> = ring
-            .iter()
-            .map(|p| {
-                json!([
-                    round((p.x - view_box.x0) * k),
-                    round((p.y - view_box.y0) * k)
-                ])
-            })
-            .collect();
-        let zero: Vec<Value> = ring.iter().map(|_| json!([0, 0])).collect();
-        json!({ "i": zero, "o": zero, "v": v, "c": true })
-    };
-    let linear = json!({ "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } });
-    let keyed = |values: Vec<Value>| -> Value {
-        let mut ks: Vec<Value> = values
-            .into_iter()
-            .zip(&at)
-            .map(|(s, &t)| {
-                let mut key = json!({ "t": t, "s": s });
-                key["i"] = linear["i"].clone();
-                key["o"] = linear["o"].clone();
-                key
-            })
-            .collect();
-        // The last keyframe holds its value.
-        if let Some(o) = ks.last_mut().and_then(Value::as_object_mut) {
-            o.remove("i");
-            o.remove("o");
-        }
-        json!({ "a": 1, "k": ks })
-    };
     let mut out_layers = Vec::new();
     for (li, &(_, fills)) in layers.iter().enumerate() {
         let rings = keys.frames[0][li].len();
@@ -88,37 +57,12 @@ pub fn lottie(layers: &[Layer], view_box: Rect, anim: &Animation, fps: f64) -> V
                 let shapes = keys
                     .frames
                     .iter()
-                    .map(|f| json!([place(&f[li][r])]))
+                    .map(|f| json!([place(&f[li][r], view_box, k)]))
                     .collect();
-                json!({ "ty": "sh", "nm": format!("ring {r}"), "ks": keyed(shapes) })
+                json!({ "ty": "sh", "nm": format!("ring {r}"), "ks": keyed(shapes, &at) })
             })
             .collect();
-        let paint = |x: f64| fill_at(fills.0, fills.1, anim.easing.apply(x));
-        let colour = |x: f64| {
-            let p = paint(x);
-            json!([
-                f64::from(p.rgb[0]) / 255.0,
-                f64::from(p.rgb[1]) / 255.0,
-                f64::from(p.rgb[2]) / 255.0,
-                1
-            ])
-        };
-        let c = if fills.0.rgb == fills.1.rgb {
-            json!({ "a": 0, "k": colour(0.0) })
-        } else {
-            keyed(keys.times.iter().map(|&x| colour(x)).collect())
-        };
-        let o = if fills.0.opacity == fills.1.opacity {
-            json!({ "a": 0, "k": round(100.0 * fills.0.opacity) })
-        } else {
-            keyed(
-                keys.times
-                    .iter()
-                    .map(|&x| json!([round(100.0 * paint(x).opacity)]))
-                    .collect(),
-            )
-        };
-        items.push(json!({ "ty": "fl", "nm": "fill", "c": c, "o": o, "r": 1 }));
+        items.push(fill(fills, anim, &keys.times, &at));
         items.push(transform());
         out_layers.push(json!({
             "ddd": 0,
@@ -155,6 +99,75 @@ pub fn lottie(layers: &[Layer], view_box: Rect, anim: &Animation, fps: f64) -> V
         doc["meta"] = json!({ "g": "svgmorph", "repeat": n });
     }
     doc
+}
+
+/// A ring as a closed Lottie path of straight edges, in the composition's pixels (the viewBox
+/// moved to the origin and scaled by `k`).
+fn place(ring: &Ring, view_box: Rect, k: f64) -> Value {
+    let v: Vec<Value> = ring
+        .iter()
+        .map(|p| {
+            json!([
+                round((p.x - view_box.x0) * k),
+                round((p.y - view_box.y0) * k)
+            ])
+        })
+        .collect();
+    let zero: Vec<Value> = ring.iter().map(|_| json!([0, 0])).collect();
+    json!({ "i": zero, "o": zero, "v": v, "c": true })
+}
+
+/// An animated property: `values` at frames `at`, linear between them, the last held.
+fn keyed(values: Vec<Value>, at: &[f64]) -> Value {
+    let linear = json!({ "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } });
+    let mut ks: Vec<Value> = values
+        .into_iter()
+        .zip(at)
+        .map(|(s, &t)| {
+            let mut key = json!({ "t": t, "s": s });
+            key["i"] = linear["i"].clone();
+            key["o"] = linear["o"].clone();
+            key
+        })
+        .collect();
+    // The last keyframe holds its value.
+    if let Some(o) = ks.last_mut().and_then(Value::as_object_mut) {
+        o.remove("i");
+        o.remove("o");
+    }
+    json!({ "a": 1, "k": ks })
+}
+
+/// The fill item of a layer painted `fills` at its two ends: colour and opacity still where
+/// they do not change, else keyed at the keyframes (morph times `times`, frames `at`).
+fn fill(fills: (Paint, Paint), anim: &Animation, times: &[f64], at: &[f64]) -> Value {
+    let paint = |x: f64| fill_at(fills.0, fills.1, anim.easing.apply(x));
+    let colour = |x: f64| {
+        let p = paint(x);
+        json!([
+            f64::from(p.rgb[0]) / 255.0,
+            f64::from(p.rgb[1]) / 255.0,
+            f64::from(p.rgb[2]) / 255.0,
+            1
+        ])
+    };
+    let c = if fills.0.rgb == fills.1.rgb {
+        json!({ "a": 0, "k": colour(0.0) })
+    } else {
+        keyed(times.iter().map(|&x| colour(x)).collect(), at)
+    };
+    let o = if fills.0.opacity == fills.1.opacity {
+        json!({ "a": 0, "k": round(100.0 * fills.0.opacity) })
+    } else {
+        keyed(
+            times
+                .iter()
+                .map(|&x| json!([round(100.0 * paint(x).opacity)]))
+                .collect(),
+            at,
+        )
+    };
+    json!({ "ty": "fl", "nm": "fill", "c": c, "o": o, "r": 1 })
 }
 
 /// Keyframe times in frames, to steps of a thousandth of a frame, each a step after the one before (see
