@@ -29,8 +29,9 @@ const ON_VERTEX: f64 = 1e-9;
 pub fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
     let ring = part_ring(part);
     let m = part.c_out.len().checked_sub(2)?;
-    let n = part.c_in.len().checked_sub(1)?;
-    let i1 = m + 1;
+    if part.c_in.is_empty() {
+        return None;
+    }
     let own;
     let tri = match tri {
         Some(t) => t,
@@ -39,61 +40,7 @@ pub fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
             &own
         }
     };
-    let mut sources: Vec<usize> = (i1..ring.len()).collect();
-    sources.push(0);
-    let d = tri.distances_from(&sources);
-    let top = d[1..=m].iter().copied().fold(0.0f64, f64::max);
-    if !(top > 0.0 && top.is_finite()) {
-        return None;
-    }
-    // Each C_out vertex's foot, as a position along C_in (vertex j at j), kept in order.
-    let mut feet = Vec::with_capacity(m);
-    let mut last = 0.0f64;
-    for (k, &p) in ring.iter().enumerate().take(m + 1).skip(1) {
-        let near = nearest_on_chain(p, &part.c_in);
-        let descent = tri.descent(&d, k, 1e-9 * top);
-        let down = descent[descent.len() - 1];
-        let mut best: Option<(f64, f64)> = None;
-        for at in [
-            Some(near.1),
-            (down.1 <= REACHED * top).then(|| nearest_on_chain(down.0, &part.c_in).1),
-        ]
-        .into_iter()
-        .flatten()
-        {
-            let Some(path) = tri.shortest_path_between(p, point_at(&part.c_in, at)) else {
-                continue;
-            };
-            let len = chain_length(&path);
-            if best.is_none_or(|b| len < b.0) {
-                best = Some((len, at));
-            }
-        }
-        let at = best?.1.max(last);
-        feet.push(at);
-        last = at;
-    }
-    // The moving vertices: (start, foot, C_out vertex before it, share of the way to the next),
-    // C_out vertices and one more for each C_in vertex no foot lands on, spread along the C_out
-    // edge before the next foot.
-    let mut moving: Vec<(Point, f64, usize, f64)> = Vec::with_capacity(m + n);
-    let mut prev = 0.0;
-    for k in 1..=m + 1 {
-        let at = if k <= m { feet[k - 1] } else { n as f64 };
-        let first = (prev + ON_VERTEX).floor() as usize + 1;
-        let skipped: Vec<usize> = (first..n)
-            .take_while(|&j| (j as f64) < at - ON_VERTEX)
-            .collect();
-        let (from, to) = (part.c_out[k - 1], part.c_out[k]);
-        for (i, &j) in skipped.iter().enumerate() {
-            let s = (i + 1) as f64 / (skipped.len() + 1) as f64;
-            moving.push((from.lerp(to, s), j as f64, k - 1, s));
-        }
-        if k <= m {
-            moving.push((part.c_out[k], at, k, 0.0));
-        }
-        prev = at;
-    }
+    let moving = moving_vertices(part, &feet(part, &ring, tri)?);
     let mut walks = Vec::with_capacity(moving.len());
     // The depth of each C_out vertex: the length of its shortest path (0 at v_I0 and v_I1).
     let mut depth_of = vec![0.0; m + 2];
@@ -134,12 +81,82 @@ pub fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
     Some(PartPaths {
         kind: part.kind,
         v0: ring[0],
-        v1: ring[i1],
+        v1: ring[m + 1],
         k0: paths.len() / 2,
         motion: Motion::Each(paths),
         used: Used::Depth,
         inside: None,
     })
+}
+
+/// Each interior C_out vertex's foot, as a position along C_in (vertex j at j), kept in order:
+/// of the nearest point of C_in and where the steepest descent of depth from the vertex ends,
+/// the one with the shorter path inside the part. `None` where the part has no depth or a
+/// vertex has no path.
+fn feet(part: &Part, ring: &[Point], tri: &Triangulation) -> Option<Vec<f64>> {
+    let m = part.c_out.len() - 2;
+    let i1 = m + 1;
+    let mut sources: Vec<usize> = (i1..ring.len()).collect();
+    sources.push(0);
+    let d = tri.distances_from(&sources);
+    let top = d[1..=m].iter().copied().fold(0.0f64, f64::max);
+    if !(top > 0.0 && top.is_finite()) {
+        return None;
+    }
+    let mut feet = Vec::with_capacity(m);
+    let mut last = 0.0f64;
+    for (k, &p) in ring.iter().enumerate().take(m + 1).skip(1) {
+        let near = nearest_on_chain(p, &part.c_in);
+        let descent = tri.descent(&d, k, 1e-9 * top);
+        let down = descent[descent.len() - 1];
+        let mut best: Option<(f64, f64)> = None;
+        for at in [
+            Some(near.1),
+            (down.1 <= REACHED * top).then(|| nearest_on_chain(down.0, &part.c_in).1),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            let Some(path) = tri.shortest_path_between(p, point_at(&part.c_in, at)) else {
+                continue;
+            };
+            let len = chain_length(&path);
+            if best.is_none_or(|b| len < b.0) {
+                best = Some((len, at));
+            }
+        }
+        let at = best?.1.max(last);
+        feet.push(at);
+        last = at;
+    }
+    Some(feet)
+}
+
+/// The moving vertices: (start, foot, C_out vertex before it, share of the way to the next),
+/// C_out vertices and one more for each C_in vertex no foot lands on, spread along the C_out
+/// edge before the next foot.
+fn moving_vertices(part: &Part, feet: &[f64]) -> Vec<(Point, f64, usize, f64)> {
+    let m = part.c_out.len() - 2;
+    let n = part.c_in.len() - 1;
+    let mut moving: Vec<(Point, f64, usize, f64)> = Vec::with_capacity(m + n);
+    let mut prev = 0.0;
+    for k in 1..=m + 1 {
+        let at = if k <= m { feet[k - 1] } else { n as f64 };
+        let first = (prev + ON_VERTEX).floor() as usize + 1;
+        let skipped: Vec<usize> = (first..n)
+            .take_while(|&j| (j as f64) < at - ON_VERTEX)
+            .collect();
+        let (from, to) = (part.c_out[k - 1], part.c_out[k]);
+        for (i, &j) in skipped.iter().enumerate() {
+            let s = (i + 1) as f64 / (skipped.len() + 1) as f64;
+            moving.push((from.lerp(to, s), j as f64, k - 1, s));
+        }
+        if k <= m {
+            moving.push((part.c_out[k], at, k, 0.0));
+        }
+        prev = at;
+    }
+    moving
 }
 
 /// The point of a chain nearest to `p`, and where it is along the chain (vertex j at j).
