@@ -76,113 +76,148 @@ impl Triangulation {
     /// Each vertex's predecessor on its shortest path from `p` in triangle `tp`: a vertex,
     /// [`SOURCE`] for `p` itself, or [`NONE`] where unreached.
     fn shortest_path_tree(&self, p: Point, tp: usize) -> Vec<usize> {
-        /// A step of the walk. The funnel is F[lo..=hi]: its left end (of the portal it
-        /// crosses) at lo, its right end at hi, its apex at `apex`.
-        enum Task {
-            Enter {
-                tri: usize,
-                lo: usize,
-                apex: usize,
-                hi: usize,
-            },
-            /// Write vertex `id` at F[at], then enter.
-            Write {
-                at: usize,
-                id: usize,
-                tri: usize,
-                lo: usize,
-                apex: usize,
-                hi: usize,
-            },
-            /// Put back F[at].
-            Restore { at: usize, old: usize },
-        }
-        let mut parent = vec![NONE; self.pts.len()];
-        let pos = |id: usize| if id == SOURCE { p } else { self.pts[id] };
         // The funnel grows by at most one entry at either end per triangle entered.
         let mid = self.tris.len() + 2;
-        let mut f = vec![NONE; 2 * mid + 3];
+        let mut walk = Walk {
+            tri: self,
+            p,
+            f: vec![NONE; 2 * mid + 3],
+            parent: vec![NONE; self.pts.len()],
+            entered: vec![false; self.tris.len()],
+            stack: Vec::new(),
+        };
         let t0 = self.tris[tp];
         for &v in &t0 {
-            parent[v] = SOURCE;
+            walk.parent[v] = SOURCE;
         }
-        let mut entered = vec![false; self.tris.len()];
-        entered[tp] = true;
+        walk.entered[tp] = true;
         for e in 0..3 {
             let first = self.nbr[tp][e];
             if first == NONE {
                 continue;
             }
             // Leaving through t[e] → t[e+1]: t[e] is on the right, t[e+1] on the left.
-            f[mid - 1] = t0[(e + 1) % 3];
-            f[mid] = SOURCE;
-            f[mid + 1] = t0[e];
-            let mut stack = vec![Task::Enter {
+            walk.f[mid - 1] = t0[(e + 1) % 3];
+            walk.f[mid] = SOURCE;
+            walk.f[mid + 1] = t0[e];
+            walk.stack.push(Task::Enter {
                 tri: first,
                 lo: mid - 1,
                 apex: mid,
                 hi: mid + 1,
-            }];
-            while let Some(task) = stack.pop() {
-                match task {
-                    Task::Restore { at, old } => f[at] = old,
-                    Task::Write {
+            });
+            walk.run();
+        }
+        walk.parent
+    }
+}
+
+/// A step of the walk of [`Triangulation::shortest_path_tree`]. The funnel is F[lo..=hi]: its
+/// left end (of the portal it crosses) at lo, its right end at hi, its apex at `apex`.
+enum Task {
+    Enter {
+        tri: usize,
+        lo: usize,
+        apex: usize,
+        hi: usize,
+    },
+    /// Write vertex `id` at F[at], then enter.
+    Write {
+        at: usize,
+        id: usize,
+        tri: usize,
+        lo: usize,
+        apex: usize,
+        hi: usize,
+    },
+    /// Put back F[at].
+    Restore { at: usize, old: usize },
+}
+
+/// The funnel carried through the dual tree from a point `p`, depth first.
+struct Walk<'a> {
+    tri: &'a Triangulation,
+    p: Point,
+    /// The funnel's vertices (or [`SOURCE`]), round the middle of the buffer.
+    f: Vec<usize>,
+    /// Each vertex's predecessor, as found.
+    parent: Vec<usize>,
+    /// The triangles entered so far.
+    entered: Vec<bool>,
+    stack: Vec<Task>,
+}
+
+impl Walk<'_> {
+    /// Runs the tasks on the stack until there are none.
+    fn run(&mut self) {
+        while let Some(task) = self.stack.pop() {
+            match task {
+                Task::Restore { at, old } => self.f[at] = old,
+                Task::Write {
+                    at,
+                    id,
+                    tri,
+                    lo,
+                    apex,
+                    hi,
+                } => {
+                    self.stack.push(Task::Restore {
                         at,
-                        id,
-                        tri,
-                        lo,
-                        apex,
-                        hi,
-                    } => {
-                        stack.push(Task::Restore { at, old: f[at] });
-                        f[at] = id;
-                        stack.push(Task::Enter { tri, lo, apex, hi });
-                    }
-                    Task::Enter { tri, lo, apex, hi } => {
-                        // Each triangle once: the dual graph of a ring that touches itself
-                        // need not be a tree.
-                        if std::mem::replace(&mut entered[tri], true) {
-                            continue;
-                        }
-                        let (l, r) = (f[lo], f[hi]);
-                        let t = self.tris[tri];
-                        // Entered through l → r, so the corners run l, r, c.
-                        let Some(k) = (0..3).find(|&k| t[k] == l && t[(k + 1) % 3] == r) else {
-                            continue;
-                        };
-                        let c = t[(k + 2) % 3];
-                        let at = tangent(&f, lo, apex, hi, self.pts[c], &pos);
-                        if parent[c] == NONE {
-                            parent[c] = f[at];
-                        }
-                        // Out through r → c (portal c left, r right), after out through c → l
-                        // (portal l left, c right).
-                        let (through_rc, through_cl) =
-                            (self.nbr[tri][(k + 1) % 3], self.nbr[tri][(k + 2) % 3]);
-                        if through_rc != NONE {
-                            stack.push(Task::Write {
-                                at: at - 1,
-                                id: c,
-                                tri: through_rc,
-                                lo: at - 1,
-                                apex: apex.max(at),
-                                hi,
-                            });
-                        }
-                        if through_cl != NONE {
-                            stack.push(Task::Write {
-                                at: at + 1,
-                                id: c,
-                                tri: through_cl,
-                                lo,
-                                apex: apex.min(at),
-                                hi: at + 1,
-                            });
-                        }
-                    }
+                        old: self.f[at],
+                    });
+                    self.f[at] = id;
+                    self.stack.push(Task::Enter { tri, lo, apex, hi });
                 }
+                Task::Enter { tri, lo, apex, hi } => self.enter(tri, lo, apex, hi),
             }
         }
-        parent
+    }
+
+    /// Enters triangle `tri` through the funnel F[lo..=hi] (apex at `apex`): its third corner
+    /// gets its predecessor, and the two triangles beyond are queued.
+    fn enter(&mut self, tri: usize, lo: usize, apex: usize, hi: usize) {
+        // Each triangle once: the dual graph of a ring that touches itself need not be a tree.
+        if std::mem::replace(&mut self.entered[tri], true) {
+            return;
+        }
+        let (l, r) = (self.f[lo], self.f[hi]);
+        let t = self.tri.tris[tri];
+        // Entered through l → r, so the corners run l, r, c.
+        let Some(k) = (0..3).find(|&k| t[k] == l && t[(k + 1) % 3] == r) else {
+            return;
+        };
+        let c = t[(k + 2) % 3];
+        let (p, pts) = (self.p, &self.tri.pts);
+        let pos = |id: usize| if id == SOURCE { p } else { pts[id] };
+        let at = tangent(&self.f, lo, apex, hi, pts[c], &pos);
+        if self.parent[c] == NONE {
+            self.parent[c] = self.f[at];
+        }
+        // Out through r → c (portal c left, r right), after out through c → l (portal l
+        // left, c right).
+        let (through_rc, through_cl) = (
+            self.tri.nbr[tri][(k + 1) % 3],
+            self.tri.nbr[tri][(k + 2) % 3],
+        );
+        if through_rc != NONE {
+            self.stack.push(Task::Write {
+                at: at - 1,
+                id: c,
+                tri: through_rc,
+                lo: at - 1,
+                apex: apex.max(at),
+                hi,
+            });
+        }
+        if through_cl != NONE {
+            self.stack.push(Task::Write {
+                at: at + 1,
+                id: c,
+                tri: through_cl,
+                lo,
+                apex: apex.min(at),
+                hi: at + 1,
+            });
+        }
     }
 }
