@@ -218,7 +218,7 @@ pub struct Keyframes {
 /// straight lines would cut across the core.
 pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyframes {
     let n = anim.keyframes.max(2);
-    let at = |x: f64| -> Vec<Vec<Ring>> {
+    let at = |x: f64| -> Frame {
         let t = anim.easing.apply(x);
         morphs.iter().map(|m| m.rings_at(t)).collect()
     };
@@ -227,33 +227,73 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         Placement::Adaptive => n.div_ceil(2).max(2),
     };
     let times = key_times(even);
-    let frames: Vec<Vec<Vec<Ring>>> = times.par_iter().map(|&x| at(x)).collect();
+    let frames: Vec<Frame> = times.par_iter().map(|&x| at(x)).collect();
     if even >= n {
         return Keyframes { times, frames };
     }
     let decimals = anim
         .decimals
         .unwrap_or_else(|| super::decimals_for(view_box));
-    let tol = super::rounding_error(decimals);
-    // Every interval: its ends (indices into `pts`), the morph at its middle, and how far the
-    // straight line strays from the morph there.
-    struct Interval {
-        x0: f64,
-        x1: f64,
-        f0: usize,
-        f1: usize,
-        mid: Vec<Vec<Ring>>,
-        stray: f64,
-        crosses: bool,
+    let mut placer = Adaptive {
+        at: &at,
+        tol: super::rounding_error(decimals),
+        pts: times.into_iter().zip(frames).collect(),
+    };
+    let mut intervals: Vec<Interval> = (0..placer.pts.len() - 1)
+        .collect::<Vec<_>>()
+        .par_iter()
+        .map(|&i| placer.interval(placer.pts[i].0, placer.pts[i + 1].0, i, i + 1))
+        .collect();
+    while placer.pts.len() < n {
+        let Some((worst, _)) = intervals
+            .iter()
+            .enumerate()
+            .filter(|(_, iv)| iv.stray > placer.tol && iv.x1 - iv.x0 > MIN_INTERVAL)
+            .max_by(|a, b| (a.1.crosses.cmp(&b.1.crosses)).then(a.1.stray.total_cmp(&b.1.stray)))
+        else {
+            break;
+        };
+        let iv = intervals.swap_remove(worst);
+        let halves = placer.split(iv, n);
+        intervals.extend(halves);
     }
-    let mut pts: Vec<(f64, Vec<Vec<Ring>>)> = times.into_iter().zip(frames).collect();
-    let make = |x0: f64, x1: f64, f0: usize, f1: usize, pts: &[(f64, Vec<Vec<Ring>>)]| {
-        let mid = at(0.5 * (x0 + x1));
-        let (a, b) = (&pts[f0].1, &pts[f1].1);
+    // Stable: of two keyframes at one instant (a jump), the one before the jump stays first.
+    let mut pts = placer.pts;
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (times, frames) = pts.into_iter().unzip();
+    Keyframes { times, frames }
+}
+
+/// An interval between two keyframes of adaptive placement: its ends (instants, and indices
+/// into the keyframes), the morph at its middle, and how far the straight line strays from
+/// the morph there.
+struct Interval {
+    x0: f64,
+    x1: f64,
+    f0: usize,
+    f1: usize,
+    mid: Frame,
+    stray: f64,
+    crosses: bool,
+}
+
+/// Adaptive placement under way: the morph at an instant, the rounding error, and the
+/// keyframes placed so far (in the order placed).
+struct Adaptive<'a, F> {
+    at: &'a F,
+    tol: f64,
+    pts: Vec<(f64, Frame)>,
+}
+
+impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
+    /// The interval from keyframe `f0` at `x0` to keyframe `f1` at `x1`, measured.
+    fn interval(&self, x0: f64, x1: f64, f0: usize, f1: usize) -> Interval {
+        let mid = (self.at)(0.5 * (x0 + x1));
+        let (a, b) = (&self.pts[f0].1, &self.pts[f1].1);
         let stray = stray(a, b, 0.5, &mid);
         // A straight line that crosses an outline where the morph does not (a front sliding
         // along a bent neighbour cuts its corners) comes first, however little it strays.
-        let crosses = stray > tol && played_crosses(a, b, &mid);
+        let crosses = stray > self.tol && played_crosses(a, b, &mid);
         Interval {
             x0,
             x1,
@@ -263,44 +303,32 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
             stray,
             crosses,
         }
-    };
-    let mut intervals: Vec<Interval> = (0..pts.len() - 1)
-        .collect::<Vec<_>>()
-        .par_iter()
-        .map(|&i| make(pts[i].0, pts[i + 1].0, i, i + 1, &pts))
-        .collect();
-    while pts.len() < n {
-        let Some((worst, _)) = intervals
-            .iter()
-            .enumerate()
-            .filter(|(_, iv)| iv.stray > tol && iv.x1 - iv.x0 > MIN_INTERVAL)
-            .max_by(|a, b| (a.1.crosses.cmp(&b.1.crosses)).then(a.1.stray.total_cmp(&b.1.stray)))
-        else {
-            break;
-        };
-        let iv = intervals.swap_remove(worst);
+    }
+
+    /// Places a keyframe in the middle of `iv` (and two at a jump in either half, while fewer
+    /// than `n` are placed): the intervals it leaves.
+    fn split(&mut self, iv: Interval, n: usize) -> Vec<Interval> {
         let xm = 0.5 * (iv.x0 + iv.x1);
-        pts.push((xm, iv.mid));
-        let fm = pts.len() - 1;
+        self.pts.push((xm, iv.mid));
+        let fm = self.pts.len() - 1;
         let (a, b) = rayon::join(
-            || make(iv.x0, xm, iv.f0, fm, &pts),
-            || make(xm, iv.x1, fm, iv.f1, &pts),
+            || self.interval(iv.x0, xm, iv.f0, fm),
+            || self.interval(xm, iv.x1, fm, iv.f1),
         );
         // A smooth motion strays a quarter as far over half the time; one that strays as far
         // over either half as over the whole may jump (a vertex that leaps, where the morph
         // mends a fold): a jump gets two keyframes at one instant, so that no straight line
         // is drawn across it.
-        let halves = [a, b];
         let mut kept = Vec::with_capacity(3);
-        for h in halves {
-            if h.stray > JUMP_SHARE * iv.stray && pts.len() + 2 <= n {
-                if let Some((xj, before, after)) = find_jump(&at, h.x0, h.x1, tol) {
-                    pts.push((xj, before));
-                    pts.push((xj, after));
-                    let (fb, fa) = (pts.len() - 2, pts.len() - 1);
+        for h in [a, b] {
+            if h.stray > JUMP_SHARE * iv.stray && self.pts.len() + 2 <= n {
+                if let Some((xj, before, after)) = find_jump(self.at, h.x0, h.x1, self.tol) {
+                    self.pts.push((xj, before));
+                    self.pts.push((xj, after));
+                    let (fb, fa) = (self.pts.len() - 2, self.pts.len() - 1);
                     let (l, r) = rayon::join(
-                        || make(h.x0, xj, h.f0, fb, &pts),
-                        || make(xj, h.x1, fa, h.f1, &pts),
+                        || self.interval(h.x0, xj, h.f0, fb),
+                        || self.interval(xj, h.x1, fa, h.f1),
                     );
                     kept.push(l);
                     kept.push(r);
@@ -309,12 +337,8 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
             }
             kept.push(h);
         }
-        intervals.extend(kept);
+        kept
     }
-    // Stable: of two keyframes at one instant (a jump), the one before the jump stays first.
-    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let (times, frames) = pts.into_iter().unzip();
-    Keyframes { times, frames }
 }
 
 /// Whether the straight line half way from keyframe `a` to keyframe `b` crosses itself more
