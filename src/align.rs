@@ -433,11 +433,11 @@ fn thinned(r: &Region, max: usize) -> Region {
         .collect()
 }
 
-fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alignment> {
-    if ma.area <= 0.0 || mb.area <= 0.0 {
-        return None;
-    }
-    let mut evaluations = 0;
+/// The turns worth refining, scored on coarse outlines, and how many overlays that took: the
+/// principal axes laid on each other (one way or the other) and, for shapes without a clear
+/// axis, every step of the grid; the best few whose turns differ by more than half the grid's
+/// step, and that score within [`SEED_MARGIN`] of the best.
+fn seeds(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> (Vec<Similarity>, usize) {
     let (ca, cb) = (thinned(a, COARSE_VERTICES), thinned(b, COARSE_VERTICES));
     let coarse_areas = (region_area(&ca), region_area(&cb));
     let scale = (ma.area / mb.area).sqrt();
@@ -461,16 +461,12 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
         let axes = ma.axis() - mb.axis();
         candidates.extend([turn(axes), turn(axes + PI)]);
     }
+    let evaluations = candidates.len();
     let mut scored: Vec<(Similarity, f64)> = candidates
         .into_iter()
-        .map(|c| {
-            evaluations += 1;
-            (c, iou_of(&ca, &cb, coarse_areas, &c))
-        })
+        .map(|c| (c, iou_of(&ca, &cb, coarse_areas, &c)))
         .collect();
     scored.sort_by(|x, y| y.1.total_cmp(&x.1));
-    // The best few whose turns differ by more than half the grid's step, and that score
-    // within [`SEED_MARGIN`] of the best.
     let top = scored.first().map_or(0.0, |s| s.1);
     let mut seeds: Vec<Similarity> = Vec::new();
     for (c, score) in scored {
@@ -484,6 +480,14 @@ fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alig
             seeds.push(c);
         }
     }
+    (seeds, evaluations)
+}
+
+fn align_with(a: &Region, b: &Region, ma: &Moments, mb: &Moments) -> Option<Alignment> {
+    if ma.area <= 0.0 || mb.area <= 0.0 {
+        return None;
+    }
+    let (seeds, mut evaluations) = seeds(a, b, ma, mb);
     let (fa, fb) = (thinned(a, FINE_VERTICES), thinned(b, FINE_VERTICES));
     let areas = (region_area(&fa), region_area(&fb));
     let (oa, ob) = (
