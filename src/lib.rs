@@ -5,16 +5,23 @@
 //! the parts of the source outside it are absorbed into the core and the parts of the
 //! destination grow out of it. The modules follow the paper's pipeline:
 //!
-//! 0. [`align`]: the similarity that lays the destination onto the source; similar shapes
+//! 0. `align`: the similarity that lays the destination onto the source; similar shapes
 //!    move (turn, scale, slide) and only what still differs grows (beyond the paper).
 //! 1. [`input`]: SVG to regions (usvg, kurbo flattening).
-//! 2. [`overlap`]: core and parts (i_overlay).
-//! 3. [`geometry::resample`]: equidistant resampling of every chain.
-//! 4. [`chains`], [`distance`]: C_in / C_out, intersection vertices, topological distance.
-//! 5. [`paths`]: vertex paths (Perimeter, Midpoint and Projection growing; `auto` per part).
-//! 6. [`merge`]: one ring with a path per moving vertex.
-//! 7. [`timeline`]: easing and keyframes.
-//! 8. [`output`]: animated SVG (SMIL) and PNG frames (resvg).
+//! 2. `overlap`: core and parts (i_overlay), and where the shapes meet.
+//! 3. `chains`: the core's outline cut into runs, each part into C_in and C_out.
+//! 4. `resample`: equidistant resampling of every chain (the [`Density`]).
+//! 5. `distance`: each part split into its two sides and matched, every vertex given its
+//!    level (depth inside the part).
+//! 6. `paths`: vertex paths ([`Method`]: Perimeter, Midpoint, Projection, Depth; `Auto`
+//!    per part, by the quality measures).
+//! 7. `merge`: one ring with a path per moving vertex; `geometry::untangle` repairs frames.
+//! 8. `timeline`: easing and keyframe times.
+//! 9. [`output`]: animated SVG (SMIL), Lottie, CSS, an HTML preview, GIF, APNG and PNG frames.
+//!
+//! `morph.rs` only sequences the steps. [`quality`] measures a morph as it is drawn and as a
+//! player plays it. The modules are private: what a user needs is re-exported here, the
+//! products of each step (for inspection and benchmarks) in [`stages`].
 //!
 //! [`Scene`] is the front door from two SVG documents to the written animation.
 //!
@@ -28,27 +35,50 @@
 //! assert_eq!(half_way[0].len(), morph.vertex_count());
 //! ```
 #![forbid(unsafe_code)]
+#![warn(unreachable_pub)]
 
-pub mod align;
-pub mod chains;
-pub mod distance;
+mod align;
+mod chains;
+mod distance;
 pub mod error;
 mod explain;
 pub mod geometry;
 pub mod input;
-pub mod merge;
-pub mod morph;
+mod merge;
+mod morph;
 pub mod output;
-pub mod overlap;
-pub mod paths;
+mod overlap;
+mod paths;
 pub mod quality;
-pub mod resample;
-pub mod scene;
-pub mod timeline;
+mod resample;
+mod scene;
+mod timeline;
 
 pub use align::Motion;
 pub use error::{Error, Result};
-pub use morph::{Density, Morph, Options};
+pub use input::{Document, Paint, Pairing, Scale};
+pub use morph::{Morph, Options, DEFAULT_POINTS, END_TOLERANCE, MAX_REFINE, MOTION_END_TOLERANCE};
+pub use overlap::CoreChoice;
 pub use paths::{Method, PathShape};
+pub use resample::Density;
 pub use scene::{Morphed, Scene};
-pub use timeline::Easing;
+pub use timeline::{key_times, Easing};
+
+/// What each step of the pipeline made, as a [`Morph`] keeps it, and the steps that can be run
+/// on their own: for inspection, pictures of the stages and benchmarks.
+///
+/// ```
+/// use svgmorph::geometry::rectangle;
+/// use svgmorph::stages::{layout, overlap};
+/// let ov = overlap(&rectangle(0.0, 0.0, 4.0, 4.0), &rectangle(2.0, 0.0, 6.0, 4.0));
+/// let chains = layout(&ov)?;
+/// assert_eq!(chains.parts.len(), 2);
+/// # Ok::<(), svgmorph::Error>(())
+/// ```
+pub mod stages {
+    pub use crate::align::{align, decide, Alignment, MOTION_GAIN, MOTION_IOU};
+    pub use crate::chains::{layout, Border, Island, Layout, Outline, Part, PartKind, Run};
+    pub use crate::distance::{split_by_geodesic, Split};
+    pub use crate::overlap::{overlap, Overlap};
+    pub use crate::paths::{Choice, Used};
+}

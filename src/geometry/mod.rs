@@ -5,16 +5,20 @@
 //! whose last point is *not* a repeat of the first; a *chain* is an open polyline whose two end
 //! points are both kept.
 
-pub mod boolean;
-pub mod centre;
-pub mod flatten;
-pub mod geodesic;
-pub mod polygon;
-pub mod resample;
-pub mod similarity;
-pub mod untangle;
+pub(crate) mod boolean;
+pub(crate) mod centre;
+pub(crate) mod flatten;
+pub(crate) mod geodesic;
+pub(crate) mod polygon;
+pub(crate) mod resample;
+pub(crate) mod similarity;
+pub(crate) mod untangle;
 
+pub use boolean::{boolean, boolean_area};
 pub use kurbo::Point;
+pub use polygon::{crossing_pairs, region_area, signed_area, EdgeRef};
+pub use resample::resample_chain_to;
+pub use similarity::Similarity;
 
 /// A point as the bits of its coordinates, for hashing: the same point of two rings that an
 /// overlay computed once is the same key (+0.0 and −0.0 too).
