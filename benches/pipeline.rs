@@ -64,7 +64,7 @@ fn spiral_pair() -> (Region, Region) {
     let mut band = arm(0.0);
     band.extend(arm(3.0).into_iter().rev());
     let a = vec![vec![ring(720, |_| 40.0)]];
-    let b = svgmorph::geometry::boolean::boolean(
+    let b = svgmorph::geometry::boolean(
         &a,
         &vec![vec![band]],
         i_overlay::core::overlay_rule::OverlayRule::Union,
@@ -130,11 +130,11 @@ fn stages(c: &mut Criterion) {
         });
         let (a, b) = disc_star(n);
         g.bench_with_input(BenchmarkId::new("overlap", n), &n, |bench, _| {
-            bench.iter(|| svgmorph::overlap::overlap(black_box(&a), black_box(&b)))
+            bench.iter(|| svgmorph::stages::overlap(black_box(&a), black_box(&b)))
         });
-        let ov = svgmorph::overlap::overlap(&a, &b);
+        let ov = svgmorph::stages::overlap(&a, &b);
         g.bench_with_input(BenchmarkId::new("core+parts", n), &n, |bench, _| {
-            bench.iter(|| svgmorph::chains::layout(black_box(&ov)).unwrap())
+            bench.iter(|| svgmorph::stages::layout(black_box(&ov)).unwrap())
         });
         let m = Morph::new(&a, &b, &options(n)).unwrap();
         g.bench_with_input(BenchmarkId::new("rings_at", n), &n, |bench, _| {
@@ -177,18 +177,15 @@ fn frames(c: &mut Criterion) {
     });
     g.bench_function("svgmorph 60 frames 512px not written", |bench| {
         bench.iter(|| {
-            svgmorph::timeline::key_times(60)
-                .into_par_iter()
-                .for_each(|x| {
-                    let layers = [(&m, (paint, paint))];
-                    let t = Easing::EaseInOut.apply(x);
-                    let pixmap =
-                        svgmorph::output::frames::render_layers(&layers, vb, t, size).unwrap();
-                    black_box(pixmap.encode_png().unwrap());
-                })
+            svgmorph::key_times(60).into_par_iter().for_each(|x| {
+                let layers = [(&m, (paint, paint))];
+                let t = Easing::EaseInOut.apply(x);
+                let pixmap = svgmorph::output::frames::render_layers(&layers, vb, t, size).unwrap();
+                black_box(pixmap.encode_png().unwrap());
+            })
         })
     });
-    let svgs: Vec<String> = svgmorph::timeline::key_times(60)
+    let svgs: Vec<String> = svgmorph::key_times(60)
         .into_iter()
         .map(|x| static_svg(&m, vb, (paint, paint), Easing::EaseInOut.apply(x), 6))
         .collect();
@@ -213,7 +210,7 @@ fn frames(c: &mut Criterion) {
 /// runs, then the morph moves), and the disc into the star (the moments differ; the search
 /// stops there) and body into tentacles (dissimilar).
 fn motion(c: &mut Criterion) {
-    use svgmorph::align::{decide, Motion};
+    use svgmorph::{stages::decide, Motion};
     let mut g = c.benchmark_group("motion");
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/fontawesome");
     let load = |name: &str| input::load(&dir.join(name)).ok();

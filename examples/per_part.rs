@@ -4,9 +4,9 @@
 //!
 //! `cargo run --release --example per_part -- FROM.svg TO.svg OUT.svg`
 
-use svgmorph::chains::PartKind;
 use svgmorph::input;
 use svgmorph::output::{smil, write_atomic};
+use svgmorph::stages::PartKind;
 use svgmorph::{Method, Morph, Options};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -26,7 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             PartKind::Absorbed => Method::Perimeter,
         },
     )?;
-    for (i, choice) in morph.choices.iter().enumerate() {
+    for (i, choice) in morph.choices().iter().enumerate() {
         println!("part {i}: area {:.1}, {}", choice.area, choice.used);
     }
     let layers: Vec<smil::Layer> = vec![(&morph, (a.fill, b.fill))];

@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let motion = if rigid { Motion::Rigid } else { Motion::Auto };
     let morphed = scene.morph(&Options::default().with_motion(motion))?;
     for (morph, _) in &morphed.layers {
-        match morph.motion {
+        match morph.motion() {
             Some(found) => {
                 println!(
                     "moves: laid onto the source, the destination covers {:.4} of their union ({:.4} as drawn)",

@@ -76,31 +76,31 @@ pub const MOTION_GAIN: f64 = 0.5;
 
 /// Shapes whose symmetric difference as drawn is at most this share of their union coincide
 /// already: they grow in place, as without motion.
-pub const COINCIDE: f64 = 1e-3;
+pub(crate) const COINCIDE: f64 = 1e-3;
 
 /// At most this many vertices in the thinned regions that candidates are scored on.
-pub const COARSE_VERTICES: usize = 200;
+pub(crate) const COARSE_VERTICES: usize = 200;
 
 /// At most this many vertices in the regions the winner is refined on (all of an icon's).
-pub const FINE_VERTICES: usize = 5_000;
+pub(crate) const FINE_VERTICES: usize = 5_000;
 
 /// Shapes both at least this elongated ([`Moments::elongation`]) have a principal axis clear
 /// enough that only the turns laying axis onto axis are candidates.
-pub const AXIAL: f64 = 0.2;
+pub(crate) const AXIAL: f64 = 0.2;
 
 /// How many turns, evenly spread, are candidates for shapes without a clear principal axis:
 /// every 5°, since a gear's overlap peaks within a few degrees of each tooth's alignment.
-pub const GRID: usize = 72;
+pub(crate) const GRID: usize = 72;
 
 /// How many of the best candidate turns are refined.
-pub const REFINED: usize = 3;
+pub(crate) const REFINED: usize = 3;
 
 /// Candidates whose intersection over union (thinned) is this far below the best one's are
 /// not refined.
-pub const SEED_MARGIN: f64 = 0.1;
+pub(crate) const SEED_MARGIN: f64 = 0.1;
 
 /// Turns whose intersection over union differs by less than this are equally good.
-pub const TIE: f64 = 2e-3;
+pub(crate) const TIE: f64 = 2e-3;
 
 /// The similarity found, and how well it lays the destination onto the source.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -128,7 +128,7 @@ impl Alignment {
 /// Whether two regions' scale-free moments are close enough for them to be similar: the
 /// spread ([`Moments::spread`]) within 15 % and the elongation within 0.15. (Necessary, not
 /// sufficient: the overlap decides.)
-pub fn plausibly_similar(a: &Moments, b: &Moments) -> bool {
+pub(crate) fn plausibly_similar(a: &Moments, b: &Moments) -> bool {
     let (sa, sb) = (a.spread(), b.spread());
     a.area > 0.0
         && b.area > 0.0
@@ -156,8 +156,8 @@ pub fn decide(mode: Motion, a: &Region, b: &Region) -> Option<Alignment> {
 /// `None` if either has no area.
 ///
 /// ```
-/// use svgmorph::align::align;
-/// use svgmorph::geometry::{rectangle, similarity::Similarity, Point};
+/// use svgmorph::stages::align;
+/// use svgmorph::geometry::{rectangle, Point, Similarity};
 /// let bar = rectangle(0.0, 0.0, 8.0, 2.0);
 /// // The bar stood up, twice as big, somewhere else.
 /// let stood = Similarity { pivot: Point::new(4.0, 1.0), to: Point::new(30.0, 30.0),
@@ -350,7 +350,7 @@ const ICP_STALL: f64 = 1e-4;
 /// Below this intersection over union, the outlines' fit is polished on the areas
 /// (by a compass search): for shapes that are not exact copies, fitting outlines is not quite laying
 /// areas best.
-pub const POLISH_BELOW: f64 = 0.995;
+pub(crate) const POLISH_BELOW: f64 = 0.995;
 
 /// Compass search on intersection over union from `start` (with its score): turn, log scale
 /// and move, each tried both ways with the first `steps`; a step doubles (up to its first)

@@ -62,14 +62,14 @@ pub struct Split {
 }
 
 /// The part's outline as one ring: C_out from v_I0 to v_I1, then C_in back, ends not repeated.
-pub fn part_ring(part: &Part) -> Vec<Point> {
+pub(crate) fn part_ring(part: &Part) -> Vec<Point> {
     let mut ring = part.c_out.clone();
     ring.extend(part.c_in[1..part.c_in.len() - 1].iter().rev());
     ring
 }
 
 /// Splits by the paper's topological distance: the first half of each chain by count.
-pub fn split_by_count(part: &Part) -> Split {
+pub(crate) fn split_by_count(part: &Part) -> Split {
     let m = part.c_out.len() - 2;
     let n = part.c_in.len() - 2;
     Split {
@@ -82,7 +82,7 @@ pub fn split_by_count(part: &Part) -> Split {
 /// C_in (the tip, the paper's d_max), C_in at the vertex farthest from C_out (the paper's d_min),
 /// with distances measured inside the part (geodesic, along a triangulation). The split vertex
 /// belongs to the v_I0 side; a plateau of equal depth is split in its middle. Falls back to
-/// [`split_by_count`] if the part cannot be triangulated.
+/// the paper's count (`split_by_count`) if the part cannot be triangulated.
 pub fn split_by_geodesic(part: &Part) -> Split {
     let ring = part_ring(part);
     let Some(tri) = Triangulation::new(&ring) else {
@@ -149,7 +149,7 @@ fn match_side(vi: Point, toward: Point, outs: &[Point], ins: &[Point]) -> Side {
 }
 
 /// The paper's matching for a part, as a ring of vertices with a start and a target per vertex.
-pub struct Matching {
+pub(crate) struct Matching {
     /// The part's ring: v_I0, the moving vertices' starts in order, v_I1, then C_in back to v_I0.
     pub ring: Vec<Point>,
     /// Number of moving vertices on the v_I0 side (ring indices 1..=k0).
@@ -166,7 +166,7 @@ pub struct Matching {
 
 impl Matching {
     /// Builds the matching of a resampled part split into sides.
-    pub fn new(part: &Part, split: Split) -> Matching {
+    pub(crate) fn new(part: &Part, split: Split) -> Matching {
         let (co, ci) = (&part.c_out, &part.c_in);
         let (m, n) = (co.len() - 2, ci.len() - 2);
         let (h, g) = (split.out.min(m), split.inner.min(n));

@@ -12,11 +12,12 @@ impl Morph {
     /// its kind, area, chains, depth, the method it got and the scores behind the choice.
     ///
     /// ```
-    /// use svgmorph::{geometry::rectangle, Morph, Options};
-    /// let morph = Morph::new(&rectangle(0.0, 0.0, 4.0, 4.0), &rectangle(2.0, 0.0, 6.0, 4.0), &Options::default())?;
-    /// let text = morph.explain(Options::default().motion);
-    /// assert!(text.starts_with("2 parts"));
-    /// assert!(text.contains("part 1: grown"));
+    /// use svgmorph::{geometry::rectangle, Morph, Motion, Options};
+    /// let (a, b) = (rectangle(0.0, 0.0, 4.0, 4.0), rectangle(2.0, 0.0, 6.0, 4.0));
+    /// let options = Options::default().with_motion(Motion::Off);
+    /// let text = Morph::new(&a, &b, &options)?.explain(Motion::Off);
+    /// assert!(text.starts_with("2 parts"), "{text}");
+    /// assert!(text.contains(": absorbed, area 8.0") && text.contains(": grown, area 8.0"), "{text}");
     /// # Ok::<(), svgmorph::Error>(())
     /// ```
     pub fn explain(&self, motion: Motion) -> String {

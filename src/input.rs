@@ -339,7 +339,7 @@ impl std::str::FromStr for Scale {
     }
 }
 
-/// Places `b` in `a`'s canvas by the default rule ([`Scale::Fit`]); see [`place_scaled`].
+/// Places `b` in `a`'s canvas by the default rule ([`Scale::Fit`]) (see [`Scale`] for the rules).
 pub fn place(a: &Document, b: &mut Document) -> Rect {
     place_scaled(a, b, Scale::Fit)
 }
@@ -347,7 +347,7 @@ pub fn place(a: &Document, b: &mut Document) -> Rect {
 /// Places `b` in `a`'s canvas, in `a`'s user units: with [`Scale::Fit`] `b` is scaled by the
 /// ratio of the viewBoxes' heights, and its viewBox is centred on `a`'s. Returns the output
 /// viewBox, the union of the two viewBoxes so placed, so that neither shape is cut.
-pub fn place_scaled(a: &Document, b: &mut Document, scale: Scale) -> Rect {
+pub(crate) fn place_scaled(a: &Document, b: &mut Document, scale: Scale) -> Rect {
     let k = match scale {
         Scale::Fit if b.view_box.height() > 0.0 && a.view_box.height() > 0.0 => {
             a.view_box.height() / b.view_box.height()

@@ -8,16 +8,19 @@
 //! 0. `align`: the similarity that lays the destination onto the source; similar shapes
 //!    move (turn, scale, slide) and only what still differs grows (beyond the paper).
 //! 1. [`input`]: SVG to regions (usvg, kurbo flattening).
-//! 2. `overlap`: core and parts (i_overlay), and where the shapes meet.
-//! 3. `chains`: the core's outline cut into runs, each part into C_in and C_out.
-//! 4. `resample`: equidistant resampling of every chain (the [`Density`]).
-//! 5. `distance`: each part split into its two sides and matched, every vertex given its
-//!    level (depth inside the part).
-//! 6. `paths`: vertex paths ([`Method`]: Perimeter, Midpoint, Projection, Depth; `Auto`
+//! 2. `overlap`: core and parts (i_overlay), and where shapes that do not overlap meet.
+//! 4. `chains` (the first half of step 4, run before step 3 so that resampling keeps the
+//!    intersection vertices): the core's outline cut into runs, each part into C_in and C_out.
+//! 3. `resample`: equidistant resampling of every chain (the [`Density`]); a `Sampling`
+//!    (spacing, reach, pins) travels on.
+//! 4. `distance`: each part split into its two sides and matched (a `Matching`), every vertex
+//!    given its level, its depth inside the part.
+//! 5. `paths`: vertex paths ([`Method`]: Perimeter, Midpoint, Projection, Depth; `Auto`
 //!    per part, by the quality measures).
-//! 7. `merge`: one ring with a path per moving vertex; `geometry::untangle` repairs frames.
-//! 8. `timeline`: easing and keyframe times.
-//! 9. [`output`]: animated SVG (SMIL), Lottie, CSS, an HTML preview, GIF, APNG and PNG frames.
+//! 6. `merge`: one ring with a path per moving vertex; `geometry::untangle` repairs frames
+//!    on the fixed vertices' mask.
+//! 7. `timeline`: easing and keyframe times.
+//! 8. [`output`]: animated SVG (SMIL), Lottie, CSS, an HTML preview, GIF, APNG and PNG frames.
 //!
 //! `morph.rs` only sequences the steps. [`quality`] measures a morph as it is drawn and as a
 //! player plays it. The modules are private: what a user needs is re-exported here, the

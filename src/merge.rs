@@ -12,7 +12,7 @@ use crate::paths::PartPaths;
 
 /// One vertex of a morphing ring.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Track {
+pub(crate) enum Track {
     /// A vertex that never moves.
     Fixed(Point),
     /// Moving vertex `index` of part `part`.
@@ -32,7 +32,11 @@ pub enum Track {
 }
 
 /// The rings as tracks, one list per outline of the layout.
-pub fn merge(layout: &Layout, parts: &[PartPaths], islands: &[IslandPaths]) -> Vec<Vec<Track>> {
+pub(crate) fn merge(
+    layout: &Layout,
+    parts: &[PartPaths],
+    islands: &[IslandPaths],
+) -> Vec<Vec<Track>> {
     layout
         .rings
         .iter()
@@ -65,7 +69,7 @@ pub fn merge(layout: &Layout, parts: &[PartPaths], islands: &[IslandPaths]) -> V
 }
 
 /// The rings at time `t`.
-pub fn rings_at(
+pub(crate) fn rings_at(
     rings: &[Vec<Track>],
     parts: &[PartPaths],
     islands: &[IslandPaths],

@@ -12,7 +12,7 @@ use crate::merge::{self, Track};
 use crate::overlap::{meet, CoreChoice, Overlap};
 use crate::paths::island::IslandPaths;
 use crate::paths::{self, Choice, Method, PartPaths, PathShape};
-pub use crate::resample::Density;
+use crate::resample::Density;
 use crate::resample::{self, Sampling};
 use kurbo::Vec2;
 use rayon::prelude::*;
@@ -59,7 +59,7 @@ pub struct Options {
     /// Move the destination by this for the morph (the move is undone over time), choosing
     /// how the two shapes overlap; by default they are used where they are drawn, and shapes
     /// that do not overlap are put centroid on centroid, or pole on pole where that does not
-    /// overlap either (see [`crate::geometry::centre::pole`]).
+    /// overlap either (the centres of their widest inscribed circles).
     pub offset: Option<Vec2>,
     /// Which components of the overlap are the core; by default all of them.
     pub core: CoreChoice,
@@ -132,25 +132,25 @@ impl Options {
 #[derive(Clone, Debug)]
 pub struct Morph {
     /// The source region.
-    pub a: Region,
+    pub(crate) a: Region,
     /// The destination region.
-    pub b: Region,
+    pub(crate) b: Region,
     /// Core and parts, as computed from the flattened outlines.
-    pub overlap: Overlap,
+    pub(crate) overlap: Overlap,
     /// The resampled chains.
-    pub layout: Layout,
+    pub(crate) layout: Layout,
     /// Paths of every part, indexed like `layout.parts`.
-    pub parts: Vec<PartPaths>,
+    pub(crate) parts: Vec<PartPaths>,
     /// How each part's paths were chosen, indexed like `layout.parts`.
-    pub choices: Vec<Choice>,
+    pub(crate) choices: Vec<Choice>,
     /// Paths of every island, indexed like `layout.islands`.
-    pub islands: Vec<IslandPaths>,
+    pub(crate) islands: Vec<IslandPaths>,
     tracks: Vec<Vec<Track>>,
     /// The destination was moved by this for the morph; `rings_at` moves it back over time.
-    pub offset: Vec2,
+    pub(crate) offset: Vec2,
     /// The similarity that laid the destination onto the source, when the morph moves
     /// (see [`Motion`]); `rings_at` carries the frames back by its share of the inverse.
-    pub motion: Option<Alignment>,
+    pub(crate) motion: Option<Alignment>,
     /// The similarity that carries the growth's frame to where the destination is drawn, at
     /// t = 1 (the inverse of the alignment, or the offset taken back); `rings_at` applies its
     /// share `t` of it. One mechanism for both moves.
@@ -338,6 +338,43 @@ impl Morph {
             .copied()
             .find(|&(o, _)| o > END_TOLERANCE)
             .or_else(|| both.iter().copied().max_by(|x, y| x.0.total_cmp(&y.0)))
+    }
+
+    /// The source region (read by its rings' winding, as a renderer does).
+    pub fn source(&self) -> &Region {
+        &self.a
+    }
+
+    /// The destination region, where it is drawn.
+    pub fn destination(&self) -> &Region {
+        &self.b
+    }
+
+    /// Core and parts (step 2), in the growth's frame.
+    pub fn overlap(&self) -> &Overlap {
+        &self.overlap
+    }
+
+    /// The resampled chains (steps 3 to 5): the core's runs, the parts, the islands.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// How each part's paths were chosen (step 6), indexed like `layout().parts`.
+    pub fn choices(&self) -> &[Choice] {
+        &self.choices
+    }
+
+    /// The move of the destination for the morph (undone over time) when the shapes were put
+    /// onto each other to overlap; zero otherwise.
+    pub fn offset(&self) -> Vec2 {
+        self.offset
+    }
+
+    /// The similarity that laid the destination onto the source, when the morph moves (see
+    /// [`Motion`]).
+    pub fn motion(&self) -> Option<Alignment> {
+        self.motion
     }
 
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).

@@ -118,7 +118,11 @@ pub(crate) fn meet(
 /// to parts on both sides. They come from overlays that share the first one's integer grid,
 /// so K's vertices are the same `f64` pairs in the core and in the parts. An error names a
 /// choice that picks no component.
-pub fn overlap_with_core(a: &Region, b: &Region, choice: CoreChoice) -> Result<Overlap, String> {
+pub(crate) fn overlap_with_core(
+    a: &Region,
+    b: &Region,
+    choice: CoreChoice,
+) -> Result<Overlap, String> {
     let (a, b) = (region_to_xy(a), region_to_xy(b));
     let empty = Overlap {
         core: Vec::new(),

@@ -39,7 +39,7 @@ pub(crate) struct Sampling {
 
 impl Sampling {
     /// The sampling of `layout` at `spacing` (from [`spacing`]).
-    pub fn new(layout: &Layout, spacing: f64) -> Sampling {
+    pub(crate) fn new(layout: &Layout, spacing: f64) -> Sampling {
         Sampling {
             spacing,
             reach: UNTANGLE_REACH * spacing,
@@ -48,12 +48,12 @@ impl Sampling {
     }
 
     /// `chain` resampled at the spacing, pins kept.
-    pub fn chain(&self, chain: &[Point]) -> Vec<Point> {
+    pub(crate) fn chain(&self, chain: &[Point]) -> Vec<Point> {
         resample_chain(chain, self.spacing, &self.pins)
     }
 
     /// A part's chains resampled at the spacing, pins kept.
-    pub fn part(&self, part: &Part) -> Part {
+    pub(crate) fn part(&self, part: &Part) -> Part {
         Part {
             kind: part.kind,
             c_out: self.chain(&part.c_out),

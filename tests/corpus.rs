@@ -6,7 +6,7 @@ mod common;
 
 use svgmorph::geometry::{rectangle, Point, Region, Ring};
 use svgmorph::quality::{frames_at, summarize};
-use svgmorph::timeline::{key_times, Easing};
+use svgmorph::{key_times, Easing};
 
 /// The keyframes `svgmorph A B -o anim.svg` writes by default, plus a fine uniform sampling.
 fn instants() -> Vec<f64> {
@@ -307,7 +307,11 @@ fn a_frame_round_a_disc_in_its_hole_morphs_pole_on_pole() {
     let disc = vec![vec![disc(60.0)]];
     for (a, b) in [(&frame, &disc), (&disc, &frame)] {
         let m = svgmorph::Morph::new(a, b, &svgmorph::Options::default()).unwrap();
-        assert!(m.offset.hypot() > 1.0, "moved to overlap: {:?}", m.offset);
+        assert!(
+            m.offset().hypot() > 1.0,
+            "moved to overlap: {:?}",
+            m.offset()
+        );
         let s = measured(a, b);
         assert_eq!(s.self_intersecting, 0, "{s:?}");
         assert!(s.min_core_coverage > 0.99, "{s:?}");

@@ -108,12 +108,12 @@ fn a_caller_can_choose_the_method_per_part() {
     })
     .unwrap();
     assert!(matches!(
-        m.choices[0].used,
-        svgmorph::paths::Used::Projection(_)
+        m.choices()[0].used,
+        svgmorph::stages::Used::Projection(_)
     ));
-    assert!(m.choices[1..]
+    assert!(m.choices()[1..]
         .iter()
-        .all(|c| matches!(c.used, svgmorph::paths::Used::Perimeter(_))));
+        .all(|c| matches!(c.used, svgmorph::stages::Used::Perimeter(_))));
 }
 
 #[test]
@@ -124,7 +124,7 @@ fn a_shape_morphs_from_and_to_nothing() {
         let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
         assert!(s.constant_structure);
         let (full, empty) = if a.is_empty() { (1.0, 0.0) } else { (0.0, 1.0) };
-        let area = |t: f64| svgmorph::geometry::polygon::signed_area(&m.rings_at(t)[0]).abs();
+        let area = |t: f64| svgmorph::geometry::signed_area(&m.rings_at(t)[0]).abs();
         assert!(
             (area(full) - 100.0).abs() < 1e-6 && area(empty) < 1e-9,
             "{} {}",

@@ -66,11 +66,14 @@ fn similar_copies_are_carried_there() {
             let scene = Scene::from_svg(&source, &copy).unwrap();
             let morphed = scene.morph(&Options::default()).unwrap();
             let (morph, _) = &morphed.layers[0];
-            match morph.motion {
+            match morph.motion() {
                 Some(m) => assert!(m.iou_aligned > 0.99, "{name}: {m:?}"),
                 // A copy that coincides with the source as drawn (a bone turned by 180°)
                 // grows in place.
-                None => assert!(iou(&morph.a, &morph.b) > 0.98, "{name}: no motion"),
+                None => assert!(
+                    iou(morph.source(), morph.destination()) > 0.98,
+                    "{name}: no motion"
+                ),
             }
             // End frames within 0.5 % of the inputs.
             for (t, off) in [0.0, 1.0].into_iter().zip(end_errors(morph)) {
@@ -101,7 +104,7 @@ fn the_rotated_fish_of_the_corpus_turns() {
         .expect("a rotation pair in pairs.json");
     let scene = scene_of(&pair);
     let morphed = scene.morph(&Options::default()).unwrap();
-    let m = morphed.layers[0].0.motion.expect("motion");
+    let m = morphed.layers[0].0.motion().expect("motion");
     assert!(
         (m.onto_source.angle.to_degrees() + 90.0).abs() < 0.1,
         "{m:?}"
@@ -111,7 +114,10 @@ fn the_rotated_fish_of_the_corpus_turns() {
     let morph = &morphed.layers[0].0;
     let half = morph.carry(0.5).unwrap();
     assert!((half.angle.to_degrees() - 45.0).abs() < 0.1);
-    let v = iou(&as_region(&morph.rings_at(0.5)), &half.region(&morph.a));
+    let v = iou(
+        &as_region(&morph.rings_at(0.5)),
+        &half.region(morph.source()),
+    );
     assert!(v > 0.99, "{v}");
 }
 
@@ -128,7 +134,7 @@ fn dissimilar_pairs_are_written_as_without_motion() {
         let off = scene
             .morph(&Options::default().with_motion(Motion::Off))
             .unwrap();
-        let moved = auto.layers[0].0.motion.is_some();
+        let moved = auto.layers[0].0.motion().is_some();
         // Of the pairs that are not dissimilar, one is similar: a disc into the same disc
         // moved (it slides).
         if pair.name() == "synthetic/disc-a.svg -> synthetic/disc-b.svg" {

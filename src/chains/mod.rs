@@ -122,7 +122,7 @@ pub fn layout(ov: &Overlap) -> Result<Layout> {
 /// the mean width (2 · area / perimeter) under which a part is a sliver: where the outlines of
 /// A and B run together but were flattened differently. Slivers are left out, their outline
 /// shared with the core counting as shared outline.
-pub fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
+pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
     if ov.core.is_empty() {
         return apart_layout(ov);
     }
@@ -511,7 +511,7 @@ impl Layout {
 /// and becomes a part attached along the whole core outline: C_in runs round the core from the
 /// slit's foot back to it, C_out runs out along the slit, round the outer outline and back down
 /// the slit. v_I0 and v_I1 are the same point, the slit's foot, at the two ends of the cut.
-pub fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
+pub(crate) fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
     let (part, run) = slit_part(core, outer, &[], kind);
     Layout {
         rings: vec![Outline::Core(vec![run])],

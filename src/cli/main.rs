@@ -51,7 +51,7 @@ struct Args {
     #[arg(long, value_name = "UNITS", allow_hyphen_values = true)]
     spacing: Option<f64>,
     /// About how many vertices the longer outline gets.
-    #[arg(long, value_name = "N", default_value_t = svgmorph::morph::DEFAULT_POINTS)]
+    #[arg(long, value_name = "N", default_value_t = svgmorph::DEFAULT_POINTS)]
     points: usize,
     /// The most keyframes in the animation (half of them even, the rest where a player's
     /// straight lines would stray from the morph), and the frames written by --frames.
@@ -106,7 +106,7 @@ struct Args {
         default_value = "all",
         allow_hyphen_values = true
     )]
-    core: svgmorph::overlap::CoreChoice,
+    core: svgmorph::CoreChoice,
     /// How shapes pair up: union (each document one region), order (the i-th shape into the
     /// i-th) or id (by element id); unmatched shapes grow from or shrink to a point.
     #[arg(long, default_value = "union")]

@@ -27,7 +27,11 @@ fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
 
 /// Areas of several boolean combinations of the same two regions, from one overlay graph (the
 /// costly part, splitting segments at their crossings, is done once).
-pub fn boolean_areas<const N: usize>(a: &Region, b: &Region, rules: [OverlayRule; N]) -> [f64; N] {
+pub(crate) fn boolean_areas<const N: usize>(
+    a: &Region,
+    b: &Region,
+    rules: [OverlayRule; N],
+) -> [f64; N] {
     let mut ov = plain_overlay(a, b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];

@@ -10,7 +10,7 @@ const POLE_DEPTH: f64 = 0.9;
 /// A pole of a region nearest to `near`: of the centres of the circles inscribed in the
 /// triangles of its triangulation (holes respected), those at least 90 % as wide as
 /// the widest, the nearest. A point well inside the region; `None` for a region with no area.
-pub fn pole(r: &Region, near: Point) -> Option<Point> {
+pub(crate) fn pole(r: &Region, near: Point) -> Option<Point> {
     let mut circles: Vec<(f64, Point)> = Vec::new();
     for component in r {
         let mut pts: Vec<Point> = Vec::new();
@@ -45,7 +45,7 @@ pub fn pole(r: &Region, near: Point) -> Option<Point> {
 }
 
 /// Area-weighted centroid of a region (holes subtract).
-pub fn centroid(r: &Region) -> Point {
+pub(crate) fn centroid(r: &Region) -> Point {
     let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
     for ring in r.iter().flatten() {
         let n = ring.len();

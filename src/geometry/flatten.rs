@@ -1,7 +1,7 @@
 //! Curves to polylines (paper step 1), with kurbo.
 
 use super::polygon::dedup_ring;
-use super::{Point, Ring};
+use super::Ring;
 use kurbo::{BezPath, PathEl};
 
 /// Flattens a path into closed rings, within `tolerance` of the curves.
@@ -9,7 +9,7 @@ use kurbo::{BezPath, PathEl};
 /// Every subpath is closed (a fill closes open subpaths too); repeated points, including the
 /// duplicate end point that circles and arcs produce, are dropped; rings with fewer than three
 /// distinct points are dropped.
-pub fn flatten_path(path: &BezPath, tolerance: f64) -> Vec<Ring> {
+pub(crate) fn flatten_path(path: &BezPath, tolerance: f64) -> Vec<Ring> {
     let mut rings = Vec::new();
     let mut current: Ring = Vec::new();
     let finish = |current: &mut Ring, rings: &mut Vec<Ring>| {
@@ -35,22 +35,8 @@ pub fn flatten_path(path: &BezPath, tolerance: f64) -> Vec<Ring> {
 
 /// The flattening tolerance for a drawing of the given diagonal: 1/5000 of it, which keeps
 /// curves within a tenth of a pixel at 500 px.
-pub fn tolerance_for(diagonal: f64) -> f64 {
+pub(crate) fn tolerance_for(diagonal: f64) -> f64 {
     (diagonal / 5000.0).max(1e-6)
-}
-
-/// Builds a closed path through the points of a ring.
-pub fn ring_to_path(ring: &[Point]) -> BezPath {
-    let mut p = BezPath::new();
-    for (i, &q) in ring.iter().enumerate() {
-        if i == 0 {
-            p.move_to(q);
-        } else {
-            p.line_to(q);
-        }
-    }
-    p.close_path();
-    p
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@ pub use similarity::Similarity;
 
 /// A point as the bits of its coordinates, for hashing: the same point of two rings that an
 /// overlay computed once is the same key (+0.0 and −0.0 too).
-pub fn point_key(p: Point) -> (u64, u64) {
+pub(crate) fn point_key(p: Point) -> (u64, u64) {
     ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits())
 }
 
@@ -43,7 +43,7 @@ pub fn rectangle(x0: f64, y0: f64, x1: f64, y1: f64) -> Region {
 }
 
 /// `r` moved by `d`.
-pub fn translated(r: &Region, d: kurbo::Vec2) -> Region {
+pub(crate) fn translated(r: &Region, d: kurbo::Vec2) -> Region {
     r.iter()
         .map(|s| {
             s.iter()

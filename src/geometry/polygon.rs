@@ -5,13 +5,13 @@ use kurbo::{Rect, Vec2};
 use std::ops::ControlFlow;
 
 /// Twice the signed area of the triangle (a, b, c): positive when c lies left of a→b in a y-up frame.
-pub fn cross(a: Point, b: Point, c: Point) -> f64 {
+pub(crate) fn cross(a: Point, b: Point, c: Point) -> f64 {
     (b - a).cross(c - a)
 }
 
 /// How far along segment a–b the point nearest to `p` lies, as a share of the way from `a`
 /// (0 for a segment of no length).
-pub fn segment_share(p: Point, a: Point, b: Point) -> f64 {
+pub(crate) fn segment_share(p: Point, a: Point, b: Point) -> f64 {
     let d = b - a;
     let len2 = d.hypot2();
     if len2 == 0.0 {
@@ -22,12 +22,12 @@ pub fn segment_share(p: Point, a: Point, b: Point) -> f64 {
 }
 
 /// The point of segment a–b nearest to `p`.
-pub fn nearest_on_segment(p: Point, a: Point, b: Point) -> Point {
+pub(crate) fn nearest_on_segment(p: Point, a: Point, b: Point) -> Point {
     a + (b - a) * segment_share(p, a, b)
 }
 
 /// A triangle's inscribed circle: its radius and centre (a corner for a triangle of no size).
-pub fn incircle([a, b, c]: [Point; 3]) -> (f64, Point) {
+pub(crate) fn incircle([a, b, c]: [Point; 3]) -> (f64, Point) {
     let (la, lb, lc) = (b.distance(c), c.distance(a), a.distance(b));
     let per = la + lb + lc;
     if per <= 0.0 {
@@ -62,7 +62,7 @@ pub fn region_area(region: &Region) -> f64 {
 }
 
 /// Area of one shape of a region: its outer ring less its holes, whatever their orientation.
-pub fn shape_area(shape: &[Ring]) -> f64 {
+pub(crate) fn shape_area(shape: &[Ring]) -> f64 {
     shape
         .iter()
         .enumerate()
@@ -78,12 +78,12 @@ pub fn shape_area(shape: &[Ring]) -> f64 {
 }
 
 /// Length of an open chain.
-pub fn chain_length(chain: &[Point]) -> f64 {
+pub(crate) fn chain_length(chain: &[Point]) -> f64 {
     chain.windows(2).map(|w| w[0].distance(w[1])).sum()
 }
 
 /// Length of a closed ring, closing edge included.
-pub fn ring_length(ring: &[Point]) -> f64 {
+pub(crate) fn ring_length(ring: &[Point]) -> f64 {
     if ring.len() < 2 {
         return 0.0;
     }
@@ -91,7 +91,7 @@ pub fn ring_length(ring: &[Point]) -> f64 {
 }
 
 /// Bounding box of a set of points (`None` when empty).
-pub fn bbox<'a>(points: impl IntoIterator<Item = &'a Point>) -> Option<Rect> {
+pub(crate) fn bbox<'a>(points: impl IntoIterator<Item = &'a Point>) -> Option<Rect> {
     let mut it = points.into_iter();
     let first = *it.next()?;
     let mut r = Rect::from_points(first, first);
@@ -105,13 +105,13 @@ pub fn bbox<'a>(points: impl IntoIterator<Item = &'a Point>) -> Option<Rect> {
 ///
 /// Touching at an end point, or overlapping collinearly, does not count: rings that touch
 /// themselves without crossing are not self-intersecting for a renderer.
-pub fn segments_cross(p1: Point, p2: Point, q1: Point, q2: Point) -> bool {
+pub(crate) fn segments_cross(p1: Point, p2: Point, q1: Point, q2: Point) -> bool {
     segments_cross_eps(p1, p2, q1, q2, 0.0)
 }
 
 /// [`segments_cross`] where an end point within `tol` of the other segment's line counts as
 /// touching it, not crossing.
-pub fn segments_cross_eps(p1: Point, p2: Point, q1: Point, q2: Point, tol: f64) -> bool {
+pub(crate) fn segments_cross_eps(p1: Point, p2: Point, q1: Point, q2: Point, tol: f64) -> bool {
     let scale = (p2 - p1).hypot().max((q2 - q1).hypot());
     let eps = (1e-9 * scale + tol) * scale;
     let d1 = cross(q1, q2, p1);
@@ -123,7 +123,7 @@ pub fn segments_cross_eps(p1: Point, p2: Point, q1: Point, q2: Point, tol: f64) 
 }
 
 /// Removes consecutive repeated points (and a last point equal to the first) from a ring.
-pub fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
+pub(crate) fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
     dedup_indices(ring, tol)
         .into_iter()
         .map(|i| ring[i])
@@ -134,12 +134,12 @@ pub fn dedup_ring(ring: &[Point], tol: f64) -> Ring {
 ///
 /// Edges are compared in a sweep along one axis, so the cost is close to linear for well-spread
 /// rings.
-pub fn crossings(rings: &[Ring]) -> usize {
+pub(crate) fn crossings(rings: &[Ring]) -> usize {
     crossing_pairs(rings).len()
 }
 
 /// [`crossings`], counted up to `cap` (a tangled outline is told apart sooner).
-pub fn crossings_up_to(rings: &[Ring], cap: usize) -> usize {
+pub(crate) fn crossings_up_to(rings: &[Ring], cap: usize) -> usize {
     crossing_pairs_up_to(rings, cap).len()
 }
 
@@ -164,18 +164,22 @@ pub fn crossing_pairs(rings: &[Ring]) -> Vec<(EdgeRef, EdgeRef)> {
 }
 
 /// [`crossing_pairs`], the first `cap` found.
-pub fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
+pub(crate) fn crossing_pairs_up_to(rings: &[Ring], cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
     crossing_pairs_within(rings, rounding_tolerance(rings.iter().flatten()), cap)
 }
 
 /// A billionth of the size of the drawing the points span: how close points count as one,
 /// and how close to an edge as touching it, when crossings are counted.
-pub fn rounding_tolerance<'a>(points: impl IntoIterator<Item = &'a Point>) -> f64 {
+pub(crate) fn rounding_tolerance<'a>(points: impl IntoIterator<Item = &'a Point>) -> f64 {
     bbox(points).map_or(0.0, |b| 1e-9 * b.width().hypot(b.height()))
 }
 
 /// [`crossing_pairs_up_to`] with the [`rounding_tolerance`] given (known to the caller).
-pub fn crossing_pairs_within(rings: &[Ring], tol: f64, cap: usize) -> Vec<(EdgeRef, EdgeRef)> {
+pub(crate) fn crossing_pairs_within(
+    rings: &[Ring],
+    tol: f64,
+    cap: usize,
+) -> Vec<(EdgeRef, EdgeRef)> {
     /// What the sweep keeps of an edge: its ends, and where it is in its ring's edge list (to
     /// tell neighbours apart).
     #[derive(Clone, Copy)]
@@ -318,7 +322,7 @@ fn dedup_indices(ring: &[Point], tol: f64) -> Vec<usize> {
 
 /// The point where segments p1–p2 and q1–q2 meet (on their lines; the middle of p1–p2 if
 /// they are parallel).
-pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
+pub(crate) fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
     let (r, s) = (p2 - p1, q2 - q1);
     let den = r.cross(s);
     if den == 0.0 {
@@ -330,7 +334,7 @@ pub fn intersection(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
 
 /// Pairs of edges of an open chain that cross (edge k from vertex k to k + 1), counted up to
 /// `cap`; runs of vertices within a billionth of the chain's size count as one.
-pub fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
+pub(crate) fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
     let tol = rounding_tolerance(chain);
     chain_crossings(chain, tol, cap).map_or(cap + 1, |f| f.len())
 }
@@ -339,7 +343,7 @@ pub fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
 /// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
 /// point. The end points never move and the vertex count stays. A chain with more than 64
 /// crossings is tangled, not folded, and is left as it is.
-pub fn cut_loops(chain: &mut [Point], max_span: usize) {
+pub(crate) fn cut_loops(chain: &mut [Point], max_span: usize) {
     let n = chain.len();
     if n < 4 {
         return;
@@ -426,7 +430,7 @@ fn runs_crossings(chain: &[Point], tol: f64, cap: usize) -> Option<Vec<(usize, u
 }
 
 /// Turning angle at `b` between the edges a→b and b→c, in radians within [0, π].
-pub fn turn_angle(a: Point, b: Point, c: Point) -> f64 {
+pub(crate) fn turn_angle(a: Point, b: Point, c: Point) -> f64 {
     let u: Vec2 = b - a;
     let v: Vec2 = c - b;
     if u.hypot2() == 0.0 || v.hypot2() == 0.0 {

@@ -6,19 +6,20 @@ use super::Point;
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 /// A turn sharper than this (radians) is a corner that resampling keeps.
-pub const CORNER_ANGLE: f64 = 0.35;
+pub(crate) const CORNER_ANGLE: f64 = 0.35;
 
+#[cfg(test)]
 /// Resamples an open chain so that its vertices are spaced about `spacing` apart along it.
 ///
 /// Both end points and every corner (a turn sharper than [`CORNER_ANGLE`]) are kept exactly;
 /// between two kept points the chain is cut into pieces of equal arc length, as many as
 /// `round(length / spacing)` (at least one). The result starts and ends with the chain's ends.
-pub fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
+pub(crate) fn resample_chain(chain: &[Point], spacing: f64) -> Vec<Point> {
     resample_chain_pinned(chain, spacing, &Pins::default())
 }
 
 /// Points resampling keeps exactly, as their coordinates' bits (see [`crowded_vertices`]).
-pub type Pins = HashSet<(u64, u64)>;
+pub(crate) type Pins = HashSet<(u64, u64)>;
 
 /// Whether resampling keeps the chain's vertex `i` (not an end): a corner, or pinned.
 fn kept(chain: &[Point], i: usize, pins: &Pins) -> bool {
@@ -27,7 +28,7 @@ fn kept(chain: &[Point], i: usize, pins: &Pins) -> bool {
 }
 
 /// [`resample_chain`] that also keeps every vertex in `pins` exactly.
-pub fn resample_chain_pinned(chain: &[Point], spacing: f64, pins: &Pins) -> Vec<Point> {
+pub(crate) fn resample_chain_pinned(chain: &[Point], spacing: f64, pins: &Pins) -> Vec<Point> {
     if chain.len() < 2 {
         return chain.to_vec();
     }
@@ -52,7 +53,7 @@ pub fn resample_chain_to(chain: &[Point], pieces: usize) -> Vec<Point> {
 
 /// [`resample_chain_to`] that also keeps every vertex in `pins` exactly (each stretch between
 /// kept points gets at least one piece, so the count can exceed `pieces`).
-pub fn resample_chain_to_pinned(chain: &[Point], pieces: usize, pins: &Pins) -> Vec<Point> {
+pub(crate) fn resample_chain_to_pinned(chain: &[Point], pieces: usize, pins: &Pins) -> Vec<Point> {
     if chain.len() < 2 {
         return chain.to_vec();
     }
@@ -144,7 +145,7 @@ fn resample_run(run: &[Point], spacing: f64, out: &mut Vec<Point>) {
 /// The vertex's own edges do not count; another chain through the same point does (the two
 /// sides of a cut share their vertices). Cost: a grid of `dist`-sized
 /// cells, about linear in the number of vertices.
-pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
+pub(crate) fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
     let mut pins = Pins::default();
     if dist.is_nan() || dist <= 0.0 {
         return pins;
@@ -229,7 +230,7 @@ pub fn crowded_vertices(chains: &[(&[Point], bool)], dist: f64) -> Pins {
 }
 
 /// Cumulative arc length at each vertex of a chain (first entry 0).
-pub fn cumulative_lengths(chain: &[Point]) -> Vec<f64> {
+pub(crate) fn cumulative_lengths(chain: &[Point]) -> Vec<f64> {
     let mut cum = Vec::with_capacity(chain.len());
     let mut s = 0.0;
     for (i, p) in chain.iter().enumerate() {
@@ -242,7 +243,7 @@ pub fn cumulative_lengths(chain: &[Point]) -> Vec<f64> {
 }
 
 /// The point at arc length `s` along a chain whose cumulative lengths are `cum`.
-pub fn point_at(chain: &[Point], cum: &[f64], s: f64) -> Point {
+pub(crate) fn point_at(chain: &[Point], cum: &[f64], s: f64) -> Point {
     if chain.len() == 1 || s <= 0.0 {
         return chain[0];
     }

@@ -86,7 +86,7 @@ impl Similarity {
 /// The area moments of a region up to the second order: area, centroid and central second
 /// moments (holes subtract, whatever the rings' orientation).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Moments {
+pub(crate) struct Moments {
     /// Area.
     pub area: f64,
     /// Area-weighted centroid.
@@ -101,7 +101,7 @@ pub struct Moments {
 
 impl Moments {
     /// The moments of `r` (all zero for a region without area).
-    pub fn of(r: &Region) -> Moments {
+    pub(crate) fn of(r: &Region) -> Moments {
         // Sums taken about a point of the region, for precision far from the origin.
         let o = r
             .iter()
@@ -155,13 +155,13 @@ impl Moments {
 
     /// The angle of the principal axis, the direction along which the region spreads most,
     /// in radians in (−π/2, π/2].
-    pub fn axis(&self) -> f64 {
+    pub(crate) fn axis(&self) -> f64 {
         0.5 * (2.0 * self.xy).atan2(self.xx - self.yy)
     }
 
     /// How elongated the region is, from 0 (no principal axis: a disc, a square, a plus) to 1
     /// (a segment).
-    pub fn elongation(&self) -> f64 {
+    pub(crate) fn elongation(&self) -> f64 {
         let polar = self.xx + self.yy;
         if polar <= 0.0 {
             return 0.0;
@@ -171,7 +171,7 @@ impl Moments {
 
     /// The polar moment divided by the area squared: the same for a shape and every similar
     /// copy of it (1/2π ≈ 0.159 for a disc, the least of all shapes).
-    pub fn spread(&self) -> f64 {
+    pub(crate) fn spread(&self) -> f64 {
         if self.area <= 0.0 {
             return 0.0;
         }

@@ -8,7 +8,7 @@ use super::{Point, Ring};
 
 /// How far, in spacings, a vertex of an in-between frame may lie from a neighbouring front's
 /// edge for [`untangle`] to put it back on that edge (or its corner).
-pub const UNTANGLE_REACH: f64 = 0.5;
+pub(crate) const UNTANGLE_REACH: f64 = 0.5;
 
 /// How many passes [`untangle`] makes over a frame before it gives up.
 const UNTANGLE_PASSES: usize = 8;
@@ -25,7 +25,7 @@ const UNTANGLE_PASSES: usize = 8;
 /// marked `fixed` (those that never move) are left alone. Every vertex bunched
 /// with the moved one moves with it, so no edge of the old position is left. The result is
 /// checked again, at most eight times.
-pub fn untangle(rings: &mut [Ring], fixed: &[Vec<bool>], reach: f64) {
+pub(crate) fn untangle(rings: &mut [Ring], fixed: &[Vec<bool>], reach: f64) {
     let tol = rounding_tolerance(rings.iter().flatten());
     for pass in 0..UNTANGLE_PASSES {
         // The first pass sees the rings `tol` was measured on; moves can change their span.

@@ -106,7 +106,7 @@ fn quantize(v: f64, scale: f64) -> i64 {
 
 /// The rings as written with `decimals` decimals (every coordinate rounded as
 /// [`path_data`] rounds it).
-pub fn round_rings(rings: &[Ring], decimals: usize) -> Vec<Ring> {
+pub(crate) fn round_rings(rings: &[Ring], decimals: usize) -> Vec<Ring> {
     let scale = 10f64.powi(decimals.min(MAX_DECIMALS) as i32);
     // (Integers up to 10^15 are exact in f64.)
     let q = |v: f64| quantize(v, scale) as f64 / scale;
@@ -121,7 +121,7 @@ pub fn round_rings(rings: &[Ring], decimals: usize) -> Vec<Ring> {
 }
 
 /// The most decimals written (coordinates are stored as integers of that many decimals).
-pub const MAX_DECIMALS: usize = 8;
+pub(crate) const MAX_DECIMALS: usize = 8;
 
 /// Appends `v / 10^decimals` after a separator if the number needs one (it does not start with
 /// a minus sign, and the text so far does not end in a command letter).
@@ -165,7 +165,7 @@ fn push_scaled(d: &mut String, v: i64, decimals: usize) {
 /// Decimals that keep every written vertex within 0.05 px of its place when the drawing is
 /// shown at `px_per_unit` pixels per user unit: rounding moves a point by at most half a unit
 /// of the last decimal on each axis, √2/2 · 10^−d in all.
-pub fn default_decimals(px_per_unit: f64) -> usize {
+pub(crate) fn default_decimals(px_per_unit: f64) -> usize {
     let s = if px_per_unit.is_finite() && px_per_unit > 0.0 {
         px_per_unit
     } else {
@@ -185,7 +185,7 @@ pub const PRECISION: f64 = 1e-4;
 /// Decimals that keep every written vertex within [`PRECISION`] of the diagonal of `view_box`
 /// from its place (whatever the viewBox's units: 3 decimals on a 24-unit icon, 1 on a
 /// 512-unit one): rounding moves a point by at most √2/2 · 10^−d.
-pub fn decimals_for(view_box: kurbo::Rect) -> usize {
+pub(crate) fn decimals_for(view_box: kurbo::Rect) -> usize {
     let diag = view_box.width().hypot(view_box.height());
     if !(diag.is_finite() && diag > 0.0) {
         return default_decimals(1.0);
@@ -200,7 +200,7 @@ pub fn decimals_for(view_box: kurbo::Rect) -> usize {
 }
 
 /// How far rounding to `decimals` decimals may move a point: √2/2 · 10^−d.
-pub fn rounding_error(decimals: usize) -> f64 {
+pub(crate) fn rounding_error(decimals: usize) -> f64 {
     std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(decimals.min(MAX_DECIMALS) as i32))
 }
 
@@ -225,7 +225,7 @@ pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
 /// [`write_atomic`] without waiting for the data to reach the disk: a reader never sees a
 /// half-written file, but a power cut may lose it. For frames, which are many, small and made
 /// again at will.
-pub fn write_atomic_unsynced(path: &Path, data: &[u8]) -> Result<()> {
+pub(crate) fn write_atomic_unsynced(path: &Path, data: &[u8]) -> Result<()> {
     write_replacing(path, data, false)
 }
 

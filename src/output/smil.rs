@@ -33,8 +33,8 @@ pub struct Animation {
     /// Wall time to morph time.
     pub easing: Easing,
     /// Decimals of written coordinates; `None`: every vertex within 1/10,000 of the drawing's
-    /// diagonal ([`super::decimals_for`]), and more where rounding to that would make an
-    /// outline cross itself ([`safe_decimals`]).
+    /// diagonal ([`super::PRECISION`]), and more where rounding to that would make an
+    /// outline cross itself (the decimals are raised until it does not).
     pub decimals: Option<usize>,
 }
 
@@ -91,7 +91,7 @@ fn mix(a: Paint, b: Paint, t: f64) -> Paint {
 }
 
 /// The fill at morph time `t` between the two documents' paints.
-pub fn fill_at(a: Paint, b: Paint, t: f64) -> Paint {
+pub(crate) fn fill_at(a: Paint, b: Paint, t: f64) -> Paint {
     mix(a, b, t)
 }
 
@@ -125,7 +125,7 @@ pub fn animated_svg(
 
 /// The keyframes of an animation as they are written: placed as the animation asks
 /// ([`keyframes`]), with the decimals they are written at.
-pub struct Written {
+pub(crate) struct Written {
     /// The keyframes.
     pub keys: Keyframes,
     /// Decimals of written coordinates: the animation's, or the drawing's default made safe
@@ -135,7 +135,7 @@ pub struct Written {
 
 impl Written {
     /// Places the keyframes of `layers` and chooses their decimals.
-    pub fn new(layers: &[Layer], view_box: Rect, anim: &Animation) -> Written {
+    pub(crate) fn new(layers: &[Layer], view_box: Rect, anim: &Animation) -> Written {
         let morphs: Vec<&Morph> = layers.iter().map(|l| l.0).collect();
         let keys = keyframes(&morphs, view_box, anim);
         let decimals = anim
@@ -145,7 +145,7 @@ impl Written {
     }
 
     /// The path data of layer `layer` at every keyframe (on all cores).
-    pub fn path_data(&self, layer: usize) -> Vec<String> {
+    pub(crate) fn path_data(&self, layer: usize) -> Vec<String> {
         self.keys
             .frames
             .par_iter()
@@ -420,7 +420,7 @@ const MAX_EXTRA_DECIMALS: usize = 2;
 
 /// `decimals`, or more where rounding to it makes an outline of a keyframe cross itself more
 /// often than the morph's does (nearly touching fronts, slits), up to two more.
-pub fn safe_decimals(frames: &[Vec<Vec<Ring>>], decimals: usize) -> usize {
+pub(crate) fn safe_decimals(frames: &[Vec<Vec<Ring>>], decimals: usize) -> usize {
     use crate::geometry::polygon::crossings;
     let base: Vec<Vec<usize>> = frames
         .par_iter()

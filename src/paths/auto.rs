@@ -37,7 +37,12 @@ pub struct Choice {
 
 /// Builds a part's paths by `method` (Perimeter paths by `shape`) on its matching `mm` (step 4,
 /// see [`Matching`]).
-pub fn build(part: &Part, mm: &Matching, method: Method, shape: PathShape) -> (PartPaths, Choice) {
+pub(crate) fn build(
+    part: &Part,
+    mm: &Matching,
+    method: Method,
+    shape: PathShape,
+) -> (PartPaths, Choice) {
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
     let candidates: Vec<Box<dyn Fn() -> Option<PartPaths> + '_>> = match method {
@@ -146,10 +151,11 @@ fn ends_trace_the_part(paths: &PartPaths, part: &Part, area: f64) -> bool {
         })
 }
 
+#[cfg(test)]
 /// A part's score: crossings of its moving stretch at ten instants (after untangling), plus ten
 /// times the largest share of its area that the outline leaves, plus ten times the largest
 /// step backwards of its growth. Lower is better; 0 is a simple outline that stays inside and grows monotonically.
-pub fn score(paths: &PartPaths, part: &Part) -> f64 {
+pub(crate) fn score(paths: &PartPaths, part: &Part) -> f64 {
     score_below(paths, part, f64::INFINITY)
 }
 
@@ -193,9 +199,10 @@ fn score_instants(levels: &[f64]) -> Vec<(f64, bool)> {
     us
 }
 
+#[cfg(test)]
 /// [`score`], or a lower bound of it once that bound comes within `TIE` (10⁻⁹) of `bound` (the
 /// candidate cannot win then), or once the crossings pass 100 (`TANGLED`).
-pub fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
+pub(crate) fn score_below(paths: &PartPaths, part: &Part, bound: f64) -> f64 {
     score_at(paths, part, bound, &even_instants())
 }
 

@@ -26,7 +26,7 @@ const ON_VERTEX: f64 = 1e-9;
 
 /// The part's paths by depth growing; `None` when it cannot be triangulated or a vertex has no
 /// path inside it.
-pub fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
+pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
     let ring = part_ring(part);
     let m = part.c_out.len().checked_sub(2)?;
     if part.c_in.is_empty() {

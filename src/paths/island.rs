@@ -14,8 +14,9 @@ use crate::geometry::{Point, Ring};
 
 /// The paths of one island.
 #[derive(Clone, Debug)]
-pub struct IslandPaths {
+pub(crate) struct IslandPaths {
     /// The point it grows from or shrinks to.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub pole: Point,
     /// One path per vertex, from the pole to the vertex.
     pub paths: Vec<VertexPath>,
@@ -25,7 +26,7 @@ pub struct IslandPaths {
 
 impl IslandPaths {
     /// Builds the paths of a (resampled) island outline.
-    pub fn new(ring: &Ring, present_at_start: bool) -> IslandPaths {
+    pub(crate) fn new(ring: &Ring, present_at_start: bool) -> IslandPaths {
         let tri = Triangulation::new(ring);
         let pole = tri
             .as_ref()
@@ -64,7 +65,7 @@ impl IslandPaths {
     }
 
     /// The outline at morph time `t`.
-    pub fn ring_at(&self, t: f64) -> Ring {
+    pub(crate) fn ring_at(&self, t: f64) -> Ring {
         let s = if self.present_at_start { 1.0 - t } else { t };
         self.paths.iter().map(|p| p.at(s)).collect()
     }
@@ -114,7 +115,7 @@ fn centroid(ring: &Ring) -> Point {
 
 impl Triangulation {
     /// The incentre of the triangle with the largest inscribed circle.
-    pub fn pole(&self) -> Option<Point> {
+    pub(crate) fn pole(&self) -> Option<Point> {
         self.triangles()
             .map(incircle)
             .max_by(|x, y| x.0.total_cmp(&y.0))

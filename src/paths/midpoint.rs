@@ -24,7 +24,6 @@
 use super::{PartPaths, Used, VertexPath};
 use crate::chains::Part;
 use crate::distance::Matching;
-use crate::distance::Split;
 use crate::geometry::Point;
 
 /// A side's C_out from its intersection vertex outwards, with non-decreasing levels.
@@ -60,8 +59,9 @@ impl SideChain {
     }
 }
 
+#[cfg(test)]
 /// Midpoint paths for one resampled part.
-pub fn midpoint(part: &Part, split: Split) -> PartPaths {
+pub(crate) fn midpoint(part: &Part, split: crate::distance::Split) -> PartPaths {
     midpoint_on(part, &Matching::new(part, split))
 }
 

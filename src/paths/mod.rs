@@ -5,21 +5,24 @@
 //! at each u. u is the part's own progress of absorption: an absorbed part runs u = t, a grown
 //! part u = 1 − t (growing is absorbing played backwards).
 
-pub mod auto;
-pub mod depth;
-pub mod island;
-pub mod midpoint;
-pub mod perimeter;
-pub mod projection;
+pub(crate) mod auto;
+pub(crate) mod depth;
+pub(crate) mod island;
+pub(crate) mod midpoint;
+pub(crate) mod perimeter;
+pub(crate) mod projection;
 
 use crate::chains::PartKind;
 use crate::geometry::resample::{cumulative_lengths, point_at};
 use crate::geometry::Point;
 
-pub use auto::{build, Choice};
-pub use midpoint::midpoint;
-pub use perimeter::perimeter;
-pub use projection::projection;
+pub(crate) use auto::build;
+pub use auto::Choice;
+#[cfg(test)]
+pub(crate) use midpoint::midpoint;
+#[cfg(test)]
+pub(crate) use perimeter::perimeter;
+pub(crate) use projection::projection;
 
 /// The paper's three ways to give vertices paths, and the automatic choice between them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -31,7 +34,7 @@ pub enum Method {
     /// By orthogonal projection onto the base line (best for convex parts).
     Projection,
     /// As the level sets of depth inside the part: the front at every instant is the set of
-    /// points equally far (inside the part) from the core (see [`depth`]).
+    /// points equally far (inside the part) from the core.
     Depth,
     /// Per part, the method that scores best on the quality measures.
     #[default]
@@ -97,7 +100,7 @@ pub enum PathShape {
 
 /// The path of one moving vertex.
 #[derive(Clone, Debug)]
-pub struct VertexPath {
+pub(crate) struct VertexPath {
     points: Vec<Point>,
     cum: Vec<f64>,
     /// Knots (u, arc length along the path), u increasing from 0 to 1; linear in between.
@@ -106,7 +109,7 @@ pub struct VertexPath {
 
 impl VertexPath {
     /// A path through `points` with the given timing knots (u, fraction of the length).
-    pub fn new(points: Vec<Point>, knots: &[(f64, f64)]) -> VertexPath {
+    pub(crate) fn new(points: Vec<Point>, knots: &[(f64, f64)]) -> VertexPath {
         let cum = cumulative_lengths(&points);
         let len = cum[cum.len() - 1];
         let timing = knots
@@ -120,18 +123,14 @@ impl VertexPath {
         }
     }
 
+    #[cfg(test)]
     /// The polyline, start first.
-    pub fn points(&self) -> &[Point] {
+    pub(crate) fn points(&self) -> &[Point] {
         &self.points
     }
 
-    /// Length of the path.
-    pub fn length(&self) -> f64 {
-        self.cum[self.cum.len() - 1]
-    }
-
     /// Where the vertex is at progress `u` in [0, 1].
-    pub fn at(&self, u: f64) -> Point {
+    pub(crate) fn at(&self, u: f64) -> Point {
         let s = interpolate(&self.timing, u);
         point_at(&self.points, &self.cum, s)
     }
@@ -152,7 +151,7 @@ fn interpolate(knots: &[(f64, f64)], u: f64) -> f64 {
 
 /// How the moving vertices of a part travel.
 #[derive(Clone, Debug)]
-pub enum Motion {
+pub(crate) enum Motion {
     /// A polyline and a timing per vertex.
     Each(Vec<VertexPath>),
     /// Along the part's own ring behind one front (Perimeter paths along the boundary): the
@@ -162,7 +161,7 @@ pub enum Motion {
 
 /// The moving vertices of one part, in ring order from v_I0 to v_I1 (both excluded).
 #[derive(Clone, Debug)]
-pub struct PartPaths {
+pub(crate) struct PartPaths {
     /// Absorbed or grown.
     pub kind: PartKind,
     /// v_I0, fixed.
@@ -181,15 +180,16 @@ pub struct PartPaths {
 
 impl PartPaths {
     /// The number of moving vertices.
-    pub fn moving(&self) -> usize {
+    pub(crate) fn moving(&self) -> usize {
         match &self.motion {
             Motion::Each(paths) => paths.len(),
             Motion::Front(front) => front.moving(),
         }
     }
 
+    #[cfg(test)]
     /// The path of each moving vertex, where they are stored one by one.
-    pub fn vertex_paths(&self) -> Option<&[VertexPath]> {
+    pub(crate) fn vertex_paths(&self) -> Option<&[VertexPath]> {
         match &self.motion {
             Motion::Each(paths) => Some(paths),
             Motion::Front(_) => None,
@@ -241,7 +241,7 @@ impl PartPaths {
     /// A front that folds over itself across a few vertices (where paths of the two sides meet,
     /// or round a tight curl) is cut at its crossing, so the stretch stays simple; the loops cut
     /// span at most a third of the stretch.
-    pub fn section_at(&self, t: f64) -> Vec<Point> {
+    pub(crate) fn section_at(&self, t: f64) -> Vec<Point> {
         let u = match self.kind {
             PartKind::Absorbed => t,
             PartKind::Grown => 1.0 - t,

@@ -25,7 +25,7 @@
 
 use super::{Motion, PartPaths, PathShape, VertexPath};
 use crate::chains::Part;
-use crate::distance::{Matching, Split};
+use crate::distance::Matching;
 use crate::geometry::Point;
 use std::sync::Arc;
 
@@ -62,10 +62,11 @@ impl Matching {
     }
 }
 
+#[cfg(test)]
 /// Perimeter paths for one resampled part: along the boundary, or taut (along the boundary
 /// where taut paths are over their budget). Choosing between the two by their scores
 /// (`PathShape::Auto`) is [`super::build`]'s; here `Auto` is taken as `Taut`.
-pub fn perimeter(part: &Part, split: Split, shape: PathShape) -> PartPaths {
+pub(crate) fn perimeter(part: &Part, split: crate::distance::Split, shape: PathShape) -> PartPaths {
     let mm = Matching::new(part, split);
     match shape {
         PathShape::Boundary => boundary_paths(part, &mm),
@@ -94,7 +95,7 @@ pub(crate) fn boundary_paths(part: &Part, mm: &Matching) -> PartPaths {
 /// the walk's running minimum), never before its start nor past its target. All the vertices
 /// of a side are placed in one pass along the ring, against the walks.
 #[derive(Clone, Debug)]
-pub struct Front {
+pub(crate) struct Front {
     ring: Vec<Point>,
     /// The progress at which the front passes each ring vertex: (top − level) / span, in
     /// [0, 1]. Comparing progress (not levels) keeps the end frames exact: the front is past
@@ -121,12 +122,12 @@ impl Front {
     }
 
     /// The number of moving vertices.
-    pub fn moving(&self) -> usize {
+    pub(crate) fn moving(&self) -> usize {
         self.k0 + self.k1
     }
 
     /// Appends the positions of the moving vertices, in ring order, at progress `u`.
-    pub fn positions_at(&self, u: f64, out: &mut Vec<Point>) {
+    pub(crate) fn positions_at(&self, u: f64, out: &mut Vec<Point>) {
         let u = u.clamp(0.0, 1.0);
         let base = out.len();
         out.resize(base + self.moving(), Point::ZERO);
@@ -304,7 +305,7 @@ pub(crate) fn taut_paths(part: &Part, mm: &Matching) -> Option<PartPaths> {
 
 /// The sleeve triangles all of a part's taut paths may cost together: 64 per ring vertex, and
 /// at least 2²⁰ (about a million, so parts of a thousand vertices or so always get them).
-pub fn taut_budget(ring_len: usize) -> usize {
+pub(crate) fn taut_budget(ring_len: usize) -> usize {
     ring_len.saturating_mul(64).max(1 << 20)
 }
 

@@ -31,7 +31,7 @@ pub enum Variant {
 }
 
 /// The paper's side test: through the base line when both chains lie on the same side of it.
-pub fn side_test(part: &Part) -> Variant {
+pub(crate) fn side_test(part: &Part) -> Variant {
     let (v0, v1) = (part.c_out[0], part.c_out[part.c_out.len() - 1]);
     let side = |chain: &[Point]| chain.iter().map(|&p| cross(v0, v1, p)).sum::<f64>();
     if side(&part.c_out) * side(&part.c_in) > 0.0 {
@@ -76,7 +76,7 @@ fn at_param(chain: &[Point], params: &[f64], s: f64) -> Point {
 }
 
 /// Projection paths for one resampled part.
-pub fn projection(part: &Part, variant: Variant) -> PartPaths {
+pub(crate) fn projection(part: &Part, variant: Variant) -> PartPaths {
     let (co, ci) = (&part.c_out, &part.c_in);
     let (v0, v1) = (co[0], co[co.len() - 1]);
     let (so, si) = (params(co, v0, v1), params(ci, v0, v1));

@@ -2,8 +2,8 @@
 //! the `motion_sweep` tool.
 
 use i_overlay::core::overlay_rule::OverlayRule;
-use svgmorph::geometry::boolean::boolean_area;
-use svgmorph::geometry::polygon::region_area;
+use svgmorph::geometry::boolean_area;
+use svgmorph::geometry::region_area;
 use svgmorph::geometry::{Region, Ring};
 use svgmorph::quality::played::Track;
 use svgmorph::{Easing, Morph};
@@ -34,7 +34,7 @@ pub fn iou(a: &Region, b: &Region) -> f64 {
 
 /// The share of each input's area that the morph's end frame (t = 0, t = 1) misses or adds.
 pub fn end_errors(morph: &Morph) -> [f64; 2] {
-    [(0.0, &morph.a), (1.0, &morph.b)].map(|(t, target)| {
+    [(0.0, morph.source()), (1.0, morph.destination())].map(|(t, target)| {
         let frame = as_region(&morph.rings_at(t));
         boolean_area(&frame, target, OverlayRule::Xor) / region_area(target)
     })
@@ -48,8 +48,8 @@ pub fn worst_played_iou(morph: &Morph, track: &Track, easing: Easing, per: usize
     for x in track.instants(per) {
         let t = track.morph_time(x, easing);
         let carried = match morph.carry(t) {
-            Some(carry) => carry.region(&morph.a),
-            None => morph.a.clone(),
+            Some(carry) => carry.region(morph.source()),
+            None => morph.source().clone(),
         };
         let v = iou(&as_region(&track.at(x)), &carried);
         if v < worst.0 {

@@ -83,7 +83,7 @@ pub fn run_with(
         let da = input::load(a).map_err(|e| e.to_string())?;
         let mut db = input::load(b).map_err(|e| e.to_string())?;
         let view_box = input::place(&da, &mut db);
-        overlapping = svgmorph::geometry::boolean::boolean_area(
+        overlapping = svgmorph::geometry::boolean_area(
             &da.region,
             &db.region,
             i_overlay::core::overlay_rule::OverlayRule::Intersect,

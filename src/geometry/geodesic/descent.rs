@@ -42,7 +42,7 @@ impl Triangulation {
     /// The path of steepest descent of `f` (one value per vertex, linear on each triangle) from
     /// vertex `start`, as points with their values, until the value is at most `floor` or
     /// nothing leads further down. Values strictly decrease along the path.
-    pub fn descent(&self, f: &[f64], start: usize, floor: f64) -> Vec<(Point, f64)> {
+    pub(crate) fn descent(&self, f: &[f64], start: usize, floor: f64) -> Vec<(Point, f64)> {
         let mut path = vec![(self.pts[start], f[start])];
         let mut at = At::Vertex(start);
         for _ in 0..4 * (self.tris.len() + self.pts.len()) + 8 {

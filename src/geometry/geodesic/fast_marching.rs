@@ -4,9 +4,10 @@
 use super::*;
 
 impl Triangulation {
+    #[cfg(test)]
     /// Distances inside the polygon from vertex `src` to every vertex: an upper bound of the
     /// geodesic distance, exact where the straight line is visible (see [`Self::distances_from`]).
-    pub fn distances(&self, src: usize) -> Vec<f64> {
+    pub(crate) fn distances(&self, src: usize) -> Vec<f64> {
         self.distances_from(&[src])
     }
 
@@ -16,7 +17,7 @@ impl Triangulation {
     /// update of Kimmel and Sethian): where a straight line from the wave's virtual source
     /// crosses a triangle's edge, the distance is that straight line, so thin triangles do not
     /// force the distance to zigzag along their edges.
-    pub fn distances_from(&self, sources: &[usize]) -> Vec<f64> {
+    pub(crate) fn distances_from(&self, sources: &[usize]) -> Vec<f64> {
         let n = self.pts.len();
         let mut dist = vec![f64::INFINITY; n];
         let mut done = vec![false; n];

@@ -36,7 +36,7 @@ use NoSleeve::{Apart, TooLong};
 
 /// A triangulated simple polygon.
 #[derive(Clone, Debug)]
-pub struct Triangulation {
+pub(crate) struct Triangulation {
     pts: Vec<Point>,
     /// Triangles as vertex indices, counter-clockwise (positive [`cross`]).
     tris: Vec<[usize; 3]>,
@@ -101,7 +101,7 @@ impl Boxes {
 
 impl Triangulation {
     /// Triangulates a simple ring; `None` when the triangulation does not cover the polygon.
-    pub fn new(ring: &[Point]) -> Option<Triangulation> {
+    pub(crate) fn new(ring: &[Point]) -> Option<Triangulation> {
         if ring.len() < 3 {
             return None;
         }
@@ -158,7 +158,7 @@ impl Triangulation {
     }
 
     /// The shortest path inside the polygon from vertex `a` to vertex `b`, both included.
-    pub fn shortest_path(&self, a: usize, b: usize) -> Option<Vec<Point>> {
+    pub(crate) fn shortest_path(&self, a: usize, b: usize) -> Option<Vec<Point>> {
         let mut unlimited = usize::MAX;
         self.shortest_path_within(a, b, &mut unlimited)
     }
@@ -166,7 +166,7 @@ impl Triangulation {
     /// [`Self::shortest_path`], if its sleeve has at most `budget` triangles; the sleeve's
     /// length is taken off the budget. `None` with the budget set to 0 once it would run out,
     /// `None` with the budget kept if the two vertices are not joined.
-    pub fn shortest_path_within(
+    pub(crate) fn shortest_path_within(
         &self,
         a: usize,
         b: usize,
@@ -195,7 +195,7 @@ impl Triangulation {
     /// a path (`Some`), without building the path: the sleeve is walked, not pulled taut, which
     /// costs a small part as much. A caller with many paths to build learns this way whether
     /// they fit the budget before building any.
-    pub fn sleeve_cost_within(&self, a: usize, b: usize, budget: &mut usize) -> Option<()> {
+    pub(crate) fn sleeve_cost_within(&self, a: usize, b: usize, budget: &mut usize) -> Option<()> {
         if a == b {
             return Some(());
         }
@@ -386,12 +386,12 @@ impl Triangulation {
     }
 
     /// The number of triangles: the longest a sleeve can be.
-    pub fn triangle_count(&self) -> usize {
+    pub(crate) fn triangle_count(&self) -> usize {
         self.tris.len()
     }
 
     /// The triangles, as their corner points (counter-clockwise).
-    pub fn triangles(&self) -> impl Iterator<Item = [Point; 3]> + '_ {
+    pub(crate) fn triangles(&self) -> impl Iterator<Item = [Point; 3]> + '_ {
         self.tris.iter().map(|t| t.map(|v| self.pts[v]))
     }
 
@@ -400,7 +400,7 @@ impl Triangulation {
     /// Of the triangles whose barycentric coordinates of `p` are all at least −10⁻⁶, the one
     /// whose smallest is largest (the first on a tie). Only the triangles whose boxes hold `p`,
     /// and those too flat for their coordinates to mean anything, are tried.
-    pub fn locate(&self, p: Point) -> Option<usize> {
+    pub(crate) fn locate(&self, p: Point) -> Option<usize> {
         let boxes = self.boxes.get_or_init(|| Boxes::new(&self.pts, &self.tris));
         let near = boxes.tree.locate_all_at_point(&[p.x, p.y]).map(|g| g.data);
         self.most_inside(
@@ -424,7 +424,7 @@ impl Triangulation {
     }
 
     /// The shortest path inside the polygon between two points in it.
-    pub fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
+    pub(crate) fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
         let (tp, tq) = (self.locate(p)?, self.locate(q)?);
         let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
         let mut path = self.pull(p, q, &sleeve)?;
@@ -433,7 +433,7 @@ impl Triangulation {
     }
 
     /// The triangles with a corner at vertex `v`, as their corner points.
-    pub fn triangles_at(&self, v: usize) -> impl Iterator<Item = [Point; 3]> + '_ {
+    pub(crate) fn triangles_at(&self, v: usize) -> impl Iterator<Item = [Point; 3]> + '_ {
         self.around[v]
             .iter()
             .map(|&t| self.tris[t].map(|w| self.pts[w]))
@@ -441,7 +441,7 @@ impl Triangulation {
 
     /// The boundary edges of the triangulation, as pairs of ring indices in the triangles'
     /// (counter-clockwise) order. An edge may span ring vertices earcut dropped as collinear.
-    pub fn boundary_edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+    pub(crate) fn boundary_edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.tris.iter().zip(&self.nbr).flat_map(|(t, n)| {
             (0..3)
                 .filter(move |&e| n[e] == NONE)
@@ -455,7 +455,12 @@ impl Triangulation {
     /// Returns the line's points, the first on `(a, b)`, the last on the exit edge, and that
     /// edge in the triangles' order. Each point keeps at least 2 % of its edge from either
     /// end, so no point of the line is a vertex of the polygon.
-    pub fn zero_line(&self, f: &[f64], a: usize, b: usize) -> Option<(Vec<Point>, (usize, usize))> {
+    pub(crate) fn zero_line(
+        &self,
+        f: &[f64],
+        a: usize,
+        b: usize,
+    ) -> Option<(Vec<Point>, (usize, usize))> {
         let pos = |v: usize| f[v] > 0.0;
         if pos(a) == pos(b) {
             return None;

@@ -4,11 +4,17 @@
 use super::*;
 
 impl Triangulation {
+    #[cfg(test)]
     /// The shortest path inside the polygon from `p`, a point in triangle `tp` (see
     /// [`Self::locate`]), to vertex `v`. Unlike [`Self::shortest_path_between`] with the
     /// vertex's position, it arrives at this vertex by the triangles round it: where the ring
     /// passes one point twice (the two sides of a slit), each pass is reached from its own side.
-    pub fn shortest_path_to_vertex(&self, p: Point, tp: usize, v: usize) -> Option<Vec<Point>> {
+    pub(crate) fn shortest_path_to_vertex(
+        &self,
+        p: Point,
+        tp: usize,
+        v: usize,
+    ) -> Option<Vec<Point>> {
         let (v_in, post) = self.anchor(v, v)?;
         let mut sleeve = self
             .tree_sleeve(tp, self.around[v_in][0], usize::MAX)
@@ -38,7 +44,7 @@ impl Triangulation {
     /// beyond. The funnel lives in one array, and each split writes one entry that is put back
     /// when its side is done, so the walk costs O(n log n) for all vertices together, not a
     /// sleeve per vertex.
-    pub fn shortest_paths_from(&self, p: Point, tp: usize) -> Vec<Option<Vec<Point>>> {
+    pub(crate) fn shortest_paths_from(&self, p: Point, tp: usize) -> Vec<Option<Vec<Point>>> {
         let parent = self.shortest_path_tree(p, tp);
         let at = |id: usize| if id == SOURCE { p } else { self.pts[id] };
         let walk = |v: usize| -> Option<Vec<Point>> {

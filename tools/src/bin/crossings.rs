@@ -2,7 +2,7 @@
 //!
 //! `cargo run --release -p svgmorph-tools --bin crossings -- A.svg B.svg T`
 
-use svgmorph::geometry::polygon::crossing_pairs;
+use svgmorph::geometry::crossing_pairs;
 use svgmorph::{input, Morph, Options};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

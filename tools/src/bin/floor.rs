@@ -7,7 +7,7 @@
 //! `cargo run --release -p svgmorph-tools --bin floor -- A.svg B.svg POINTS OUT [KEYFRAMES]`
 
 use rayon::prelude::*;
-use svgmorph::geometry::resample::resample_chain_to;
+use svgmorph::geometry::resample_chain_to;
 use svgmorph::input;
 use svgmorph::output::path_data;
 

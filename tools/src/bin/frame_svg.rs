@@ -44,7 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             d.join(" ")
         )
     };
-    for r in m.overlap.core.iter().flatten() {
+    for r in m.overlap().core.iter().flatten() {
         s += &poly(r, "#ddd", "none");
     }
     let colours = [

@@ -99,19 +99,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         morph_time += t0.elapsed().as_secs_f64();
         let morph = &morphed.layers[0].0;
         let t1 = Instant::now();
-        let _ = svgmorph::align::decide(svgmorph::Motion::Auto, &morph.a, &morph.b);
+        let _ =
+            svgmorph::stages::decide(svgmorph::Motion::Auto, morph.source(), morph.destination());
         align_time += t1.elapsed().as_secs_f64();
-        match morph.motion {
+        match morph.motion() {
             Some(_) => moved += 1,
             None => {
                 grew += 1;
-                println!("grew: {name} (as drawn IoU {:.4})", iou(&morph.a, &morph.b));
+                println!(
+                    "grew: {name} (as drawn IoU {:.4})",
+                    iou(morph.source(), morph.destination())
+                );
             }
         }
         let ends = end_errors(morph);
         worst_end = worst_end.max(ends[0]).max(ends[1]);
         if verbose {
-            let m = morph.motion;
+            let m = morph.motion();
             println!(
                 "{name}: aligned {:.5} ({} overlays), ends {:.5} / {:.5}, {} vertices, {} parts",
                 m.map_or(0.0, |m| m.iou_aligned),
@@ -119,7 +123,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ends[0],
                 ends[1],
                 morph.vertex_count(),
-                morph.parts.len()
+                morph.layout().parts.len()
             );
         }
         let anim = Animation::default_for(scene.view_box);

@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p svgmorph-tools --bin part_svg -- A.svg B.svg OUT.svg`
 
-use svgmorph::{distance, input, Morph, Options};
+use svgmorph::{input, stages, Morph, Options};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -35,8 +35,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r * w
         )
     };
-    for p in &m.layout.parts {
-        let sp = distance::split_by_geodesic(p);
+    for p in &m.layout().parts {
+        let sp = stages::split_by_geodesic(p);
         s += &line(&p.c_out, "red");
         s += &line(&p.c_in, "blue");
         s += &dot(p.c_out[0], "green", 4.0);
