@@ -10,13 +10,19 @@
 //! assert!(smil.contains("<animate"));
 //! let half_way = morphed.rings_at(0.5);
 //! assert_eq!(half_way.len(), 1);
+//! let lottie = morphed.to_lottie(&svgmorph::output::smil::Animation::default_for(scene.view_box), 30.0);
+//! assert_eq!(lottie["fr"], 30.0);
+//! let pixels = morphed.frame(0.5, (64, 64))?;
+//! assert!(pixels.pixels().iter().any(|p| p.alpha() > 0));
 //! # Ok::<(), svgmorph::Error>(())
 //! ```
 
 use crate::error::{Error, Result};
 use crate::geometry::Ring;
 use crate::input::{self, Document, Paint, Pairing, Scale};
+use crate::output::raster::Raster;
 use crate::output::smil::{self, Animation};
+use crate::{output, Easing};
 use crate::{Morph, Options};
 use kurbo::Rect;
 use std::path::Path;
@@ -97,5 +103,58 @@ impl Morphed {
     /// Every layer's rings at morph time `t` in [0, 1].
     pub fn rings_at(&self, t: f64) -> Vec<Vec<Ring>> {
         self.layers.iter().map(|(m, _)| m.rings_at(t)).collect()
+    }
+
+    /// The animation as Lottie JSON at `fps` frames a second (see [`output::lottie`]).
+    pub fn to_lottie(&self, animation: &Animation, fps: f64) -> serde_json::Value {
+        output::lottie::lottie(&self.layers(), self.view_box, animation, fps)
+    }
+
+    /// The animation as CSS keyframes, one class `{name}-{i}` per layer (see
+    /// [`output::css`]).
+    pub fn to_css(&self, animation: &Animation, name: &str) -> String {
+        output::css::stylesheet(&self.layers(), self.view_box, animation, name).0
+    }
+
+    /// A self-contained HTML preview page, the two `inputs` (name, SVG text) beside the morph
+    /// (see [`output::html`]).
+    pub fn to_html(&self, animation: &Animation, inputs: [output::html::Input<'_>; 2]) -> String {
+        output::html::preview(&self.layers(), self.view_box, animation, inputs)
+    }
+
+    /// The animation as an animated GIF (see [`output::raster`]).
+    pub fn to_gif(&self, raster: &Raster) -> Result<Vec<u8>> {
+        output::raster::gif(&self.layers(), self.view_box, raster)
+    }
+
+    /// The animation as an animated PNG (APNG).
+    pub fn to_apng(&self, raster: &Raster) -> Result<Vec<u8>> {
+        output::raster::apng(&self.layers(), self.view_box, raster)
+    }
+
+    /// The frame at morph time `t`, rendered by resvg at `size` pixels (the drawing fitted
+    /// and centred).
+    pub fn frame(&self, t: f64, size: (u32, u32)) -> Result<resvg::tiny_skia::Pixmap> {
+        output::frames::render_layers(&self.layers(), self.view_box, t, size)
+    }
+
+    /// Writes `count` PNG frames into `dir`, evenly spaced in wall time with `easing` (see
+    /// [`output::frames::write_frames`]); returns the files written.
+    pub fn write_frames(
+        &self,
+        dir: &Path,
+        count: usize,
+        easing: Easing,
+        size: (u32, u32),
+    ) -> Result<Vec<std::path::PathBuf>> {
+        output::frames::write_frames(
+            &self.layers(),
+            self.view_box,
+            dir,
+            count,
+            easing,
+            size,
+            &|| {},
+        )
     }
 }

@@ -158,7 +158,7 @@ fn encode(
     let format = output_format(args);
     Ok(match format {
         Format::Svg => {
-            let mut svg = smil::animated_svg_layers(&layers, view_box, anim).into_bytes();
+            let mut svg = morphed.to_smil(anim).into_bytes();
             if args.output.as_ref().is_some_and(|o| o.as_os_str() == "-") {
                 svg.push(b'\n');
             }
@@ -168,13 +168,9 @@ fn encode(
             if !(args.fps.is_finite() && args.fps > 0.0) {
                 return Err(Failure::Usage("--fps must be a positive number".into()));
             }
-            let json = output::lottie::lottie(&layers, view_box, anim, args.fps);
-            json.to_string().into_bytes()
+            morphed.to_lottie(anim, args.fps).to_string().into_bytes()
         }
-        Format::Css => {
-            let (css, _) = output::css::stylesheet(&layers, view_box, anim, "svgmorph");
-            css.into_bytes()
-        }
+        Format::Css => morphed.to_css(anim, "svgmorph").into_bytes(),
         Format::Html => {
             // An input read from standard input is shown as the morph's end frame.
             let text = |p: &Path, t: f64| {
@@ -188,7 +184,7 @@ fn encode(
                 })
             };
             let (na, nb) = (name(&args.from), name(&args.to));
-            output::html::preview(&layers, view_box, anim, [(&na, &ta), (&nb, &tb)]).into_bytes()
+            morphed.to_html(anim, [(&na, &ta), (&nb, &tb)]).into_bytes()
         }
         Format::Gif | Format::Png => {
             spinner.set_message("rendering");
@@ -204,9 +200,9 @@ fn encode(
                 ),
             };
             if format == Format::Gif {
-                output::raster::gif(&layers, view_box, &raster)?
+                morphed.to_gif(&raster)?
             } else {
-                output::raster::apng(&layers, view_box, &raster)?
+                morphed.to_apng(&raster)?
             }
         }
     })
