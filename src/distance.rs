@@ -296,10 +296,19 @@ mod tests {
         assert!(mm.levels[0].abs() < 1e-9 && mm.levels[k + 1].abs() < 1e-9);
         assert!(mm.levels[1..=k].iter().all(|&l| l > 0.0));
         assert!(mm.levels[k + 2..].iter().all(|&l| l < 0.0));
-        // The apex (2,6) is the deepest vertex.
-        let apex = mm.ring.iter().position(|&p| p == Point::new(2.0, 6.0));
+        // The apex (2,6) is the deepest vertex, 6 above the base (C_in); a wall vertex is as
+        // high as it stands, not the distance to where the waves from two base vertices meet.
+        let at = |x: f64, y: f64| mm.ring.iter().position(|&p| p == Point::new(x, y)).unwrap();
         let deepest = mm.levels.iter().copied().fold(f64::MIN, f64::max);
-        assert_eq!(mm.levels[apex.unwrap()], deepest, "{:?}", mm.levels);
+        assert_eq!(mm.levels[at(2.0, 6.0)], deepest, "{:?}", mm.levels);
+        assert!((deepest - 6.0).abs() < 1e-9, "{:?}", mm.levels);
+        for (x, y) in [(0.0, 4.0), (4.0, 4.0), (0.0, 2.0), (4.0, 2.0)] {
+            assert!(
+                (mm.levels[at(x, y)] - y).abs() < 1e-9,
+                "({x},{y}): {:?}",
+                mm.levels
+            );
+        }
     }
 
     #[test]

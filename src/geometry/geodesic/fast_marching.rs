@@ -16,14 +16,20 @@ impl Triangulation {
     /// A Dijkstra over vertices whose updates also go across triangles (the fast-marching
     /// update of Kimmel and Sethian): where a straight line from the wave's virtual source
     /// crosses a triangle's edge, the distance is that straight line, so thin triangles do not
-    /// force the distance to zigzag along their edges.
+    /// force the distance to zigzag along their edges. The update across a triangle takes its
+    /// two known corners to lie on one wave, so it is made only where both were reached from
+    /// the same source: two waves from different sources (two vertices of a C_in) have no
+    /// common virtual source, and the point equally far from both corners lies inside the
+    /// part, nearer than either source.
     pub(crate) fn distances_from(&self, sources: &[usize]) -> Vec<f64> {
         let n = self.pts.len();
         let mut dist = vec![f64::INFINITY; n];
+        let mut origin = vec![usize::MAX; n];
         let mut done = vec![false; n];
         let mut heap = BinaryHeap::new();
         for &src in sources {
             dist[src] = 0.0;
+            origin[src] = src;
             heap.push(Node(0.0, src));
         }
         while let Some(Node(d, v)) = heap.pop() {
@@ -31,9 +37,15 @@ impl Triangulation {
                 continue;
             }
             done[v] = true;
-            let relax = |w: usize, nd: f64, heap: &mut BinaryHeap<Node>, dist: &mut Vec<f64>| {
+            let from = origin[v];
+            let relax = |w: usize,
+                         (nd, from): (f64, usize),
+                         heap: &mut BinaryHeap<Node>,
+                         dist: &mut [f64],
+                         origin: &mut [usize]| {
                 if nd < dist[w] {
                     dist[w] = nd;
+                    origin[w] = from;
                     heap.push(Node(nd, w));
                 }
             };
@@ -42,9 +54,10 @@ impl Triangulation {
                 for w in [(v + n - 1) % n, (v + 1) % n] {
                     relax(
                         w,
-                        d + self.pts[v].distance(self.pts[w]),
+                        (d + self.pts[v].distance(self.pts[w]), from),
                         &mut heap,
                         &mut dist,
+                        &mut origin,
                     );
                 }
                 continue;
@@ -54,11 +67,17 @@ impl Triangulation {
                 let k = (0..3).find(|&k| tri[k] == v).unwrap_or(0);
                 let (x, y) = (tri[(k + 1) % 3], tri[(k + 2) % 3]);
                 for (a, b) in [(x, y), (y, x)] {
-                    let mut nd = d + self.pts[v].distance(self.pts[b]);
-                    if done[a] {
-                        nd = nd.min(across(self.pts[v], d, self.pts[a], dist[a], self.pts[b]));
+                    let mut nd = (d + self.pts[v].distance(self.pts[b]), from);
+                    if done[a] && origin[a] == from && from != MIXED {
+                        let (pv, pa, pb) = (self.pts[v], self.pts[a], self.pts[b]);
+                        nd.0 = nd.0.min(across(pv, d, pa, dist[a], pb));
+                    } else if done[a] {
+                        let (pv, pa, pb) = (self.pts[v], self.pts[a], self.pts[b]);
+                        if let Some(t) = planar(pv, d, pa, dist[a], pb).filter(|&t| t < nd.0) {
+                            nd = (t, MIXED);
+                        }
                     }
-                    relax(b, nd, &mut heap, &mut dist);
+                    relax(b, nd, &mut heap, &mut dist, &mut origin);
                 }
             }
             // Dropped neighbours on the ring get their distance from here too.
@@ -66,15 +85,45 @@ impl Triangulation {
                 if self.around[w].is_empty() {
                     relax(
                         w,
-                        d + self.pts[v].distance(self.pts[w]),
+                        (d + self.pts[v].distance(self.pts[w]), from),
                         &mut heap,
                         &mut dist,
+                        &mut origin,
                     );
                 }
             }
         }
         dist
     }
+}
+
+/// The origin of a vertex reached by a front that two sources' waves made together.
+const MIXED: usize = usize::MAX - 1;
+
+/// The distance at `c` of a straight front known at `a` (da) and `b` (db): the classic
+/// fast-marching update on a triangle, where the front runs at unit speed in one direction;
+/// `None` when no such front passes `a` and `b` or when it reaches `c` from outside the
+/// edge a–b. Where two waves from different sources meet (several vertices of a C_in) it
+/// stands in for the update from one virtual source, which they do not have.
+fn planar(a: Point, da: f64, b: Point, db: f64, c: Point) -> Option<f64> {
+    let l = a.distance(b);
+    if l == 0.0 {
+        return None;
+    }
+    let ex = (b - a) / l;
+    let ey = kurbo::Vec2::new(-ex.y, ex.x);
+    let (cx, cy) = ((c - a).dot(ex), (c - a).dot(ey).abs());
+    let g = (db - da) / l;
+    if cy <= 0.0 || g.abs() >= 1.0 {
+        return None;
+    }
+    let ny = (1.0 - g * g).sqrt();
+    // Followed back from c, the front's direction crosses a–b here.
+    let foot = cx - g * cy / ny;
+    (0.0..=l)
+        .contains(&foot)
+        .then(|| da + g * cx + ny * cy)
+        .filter(|&t| t >= da.max(db))
 }
 
 /// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
