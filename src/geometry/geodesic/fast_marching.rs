@@ -120,10 +120,8 @@ fn planar(a: Point, da: f64, b: Point, db: f64, c: Point) -> Option<f64> {
     let ny = (1.0 - g * g).sqrt();
     // Followed back from c, the front's direction crosses a–b here.
     let foot = cx - g * cy / ny;
-    (0.0..=l)
-        .contains(&foot)
-        .then(|| da + g * cx + ny * cy)
-        .filter(|&t| t >= da.max(db))
+    let t = da + g * cx + ny * cy;
+    ((0.0..=l).contains(&foot) && t >= da.max(db)).then_some(t)
 }
 
 /// The distance at `c` of a front known at `a` (da) and `b` (db), through the edge a–b: the
