@@ -92,6 +92,7 @@ fn anim() -> Animation {
         repeat: Repeat::Count(1.0),
         easing: Easing::EaseInOut,
         decimals: None,
+        curves: false,
     }
 }
 

@@ -328,6 +328,88 @@ fn smil_keyframes_share_one_command_structure() {
     assert_eq!(most(&d[..d.find('"').unwrap()]), 1);
 }
 
+/// The `values` of the first `d` animation of an animated SVG.
+fn d_values(svg: &str) -> Vec<String> {
+    let doc = usvg::roxmltree::Document::parse(svg).expect("well-formed XML");
+    let anim = doc
+        .descendants()
+        .find(|n| n.has_tag_name("animate") && n.attribute("attributeName") == Some("d"))
+        .expect("an animate of d");
+    let values = anim.attribute("values").unwrap();
+    values.split(';').map(str::to_owned).collect()
+}
+
+/// The farthest any point of `from` (its vertices, and ten points along each curve) lies
+/// from the outline `to`.
+fn farthest(from: &kurbo::BezPath, to: &kurbo::BezPath) -> f64 {
+    use kurbo::{ParamCurve, ParamCurveNearest, Shape};
+    let segs: Vec<(kurbo::PathSeg, kurbo::Rect)> =
+        to.segments().map(|s| (s, s.bounding_box())).collect();
+    let near = |p: kurbo::Point| {
+        let mut best = f64::INFINITY;
+        for (s, b) in &segs {
+            // A segment whose box is farther than the best so far cannot be nearer.
+            let dx = (b.x0 - p.x).max(p.x - b.x1).max(0.0);
+            let dy = (b.y0 - p.y).max(p.y - b.y1).max(0.0);
+            if dx.hypot(dy) < best {
+                best = best.min(s.nearest(p, 1e-9).distance_sq.sqrt());
+            }
+        }
+        best
+    };
+    from.segments()
+        .flat_map(|s| (0..10).map(move |k| s.eval(k as f64 / 10.0)))
+        .map(near)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn curves_keep_one_structure_and_stay_within_the_bound_of_the_polyline() {
+    let (from, to) = (
+        corpus("synthetic/body.svg"),
+        corpus("synthetic/tentacles.svg"),
+    );
+    let run = |extra: &[&str]| {
+        let mut args = vec![from.as_str(), to.as_str(), "-o", "-"];
+        args.extend(extra);
+        String::from_utf8(succeeds(&args).stdout).unwrap()
+    };
+    let polyline = run(&["--precision", "6"]);
+    let curved = run(&["--curves"]);
+    let (lines, curves) = (d_values(&polyline), d_values(&curved));
+    assert_eq!(lines.len(), curves.len(), "the same keyframes");
+    let first = commands(&curves[0]);
+    assert!(first.contains('c'), "cubics are written: {first}");
+    for c in &curves {
+        assert_eq!(
+            commands(c),
+            first,
+            "one command structure for every keyframe"
+        );
+        assert_eq!(numbers(c).len(), numbers(&curves[0]).len());
+    }
+    // The bound: 1/10,000 of the 200-unit drawing's diagonal, and the rounding of the
+    // written curves (2 decimals here, maybe raised) on top.
+    let bound = 1e-4 * 200f64.hypot(200.0) + std::f64::consts::FRAC_1_SQRT_2 * 1e-2;
+    for (k, (l, c)) in lines.iter().zip(&curves).enumerate().step_by(5) {
+        let l = kurbo::BezPath::from_svg(l).unwrap();
+        let c = kurbo::BezPath::from_svg(c).unwrap();
+        let (there, back) = (farthest(&l, &c), farthest(&c, &l));
+        assert!(
+            there <= bound && back <= bound && there > 0.0,
+            "keyframe {k}: polyline to curves {there:.4}, curves to polyline {back:.4}, bound {bound:.4}"
+        );
+    }
+    // Smaller than the polyline at the same precision.
+    let plain = run(&[]);
+    assert!(
+        curved.len() < plain.len() * 9 / 10,
+        "{} bytes curved, {} as a polyline",
+        curved.len(),
+        plain.len()
+    );
+}
+
 #[test]
 fn colour_animates_when_the_documents_differ() {
     let dir = scratch("colour");

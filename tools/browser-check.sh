@@ -19,11 +19,13 @@ pairs=(
     "$corpus/phosphor/circle-fill.svg $corpus/phosphor/spiral-fill.svg"
     # Two shapes each, paired in order: layers, colours, opacity and a hole.
     "examples/layers-from.svg examples/layers-to.svg -- --pair order"
+    # Keyframes as cubic Béziers (the SVG and the HTML preview; Lottie stays a polyline).
+    "examples/body.svg examples/tentacles.svg -- --curves"
 )
 status=0
 for pair in "${pairs[@]}"; do
     read -r from to options <<< "$pair"
-    name="$(basename "$from" .svg)-$(basename "$to" .svg)"
+    name="$(basename "$from" .svg)-$(basename "$to" .svg)$(tr -dc 'a-z' <<< "$options")"
     echo "== $from -> $to ${options#-- }"
     # shellcheck disable=SC2086 # the options are words
     node tools/browser/check.mjs "$bin" "$from" "$to" "$out/$name" $options || status=1

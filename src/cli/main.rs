@@ -88,6 +88,12 @@ struct Args {
     /// drawing's diagonal of its place: 3 on a 24-unit icon, 1 on a 512-unit one).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=8))]
     precision: Option<u8>,
+    /// Write keyframes as cubic Béziers (one command structure for all keyframes, corners
+    /// kept, within the precision's bound of the polyline: 1/10,000 of the drawing's diagonal,
+    /// or what --precision rounds to where coarser) instead of polylines: SVG, CSS and the
+    /// HTML preview.
+    #[arg(long)]
+    curves: bool,
     /// Make shapes whose outlines do not cross an error (one inside the other, or apart),
     /// instead of morphing through a slit or after moving one onto the other.
     #[arg(long)]

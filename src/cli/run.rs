@@ -135,6 +135,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             repeat,
             easing: args.easing,
             decimals: args.precision.map(usize::from),
+            curves: args.curves,
         };
         let bytes = encode(args, &morphed, &anim, &spinner)?;
         write_output(out, &bytes)?;

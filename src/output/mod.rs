@@ -1,6 +1,7 @@
 //! Output (paper step 8): animated SVG and PNG frames, written atomically.
 
 pub mod css;
+pub(crate) mod curves;
 pub mod frames;
 pub mod html;
 pub mod lottie;
@@ -87,6 +88,50 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
                 push_separated(&mut d, cur.1 - prev.1, decimals);
             }
             prev = cur;
+        }
+        d.push('z');
+    }
+    d
+}
+
+/// Path data for rings written as curves ([`curves`]): per ring an absolute `M` at its first
+/// break, then per span a relative `c` (control points and end, from the span's start) or
+/// `l`, and `z`; offsets between rounded absolute positions, as in [`path_data`]. Keyframe `k`
+/// of the rings `fitted` describes.
+pub(crate) fn curve_data(
+    rings: &[Ring],
+    fitted: &[curves::Fitted],
+    k: usize,
+    decimals: usize,
+) -> String {
+    let decimals = decimals.min(MAX_DECIMALS);
+    let scale = 10f64.powi(decimals as i32);
+    let q = |p: crate::geometry::Point| (quantize(p.x, scale), quantize(p.y, scale));
+    let mut d = String::new();
+    for (ring, f) in rings.iter().zip(fitted) {
+        let Some(&first) = f.breaks.first() else {
+            continue;
+        };
+        let mut cur = q(ring[first]);
+        d.push('M');
+        push_separated(&mut d, cur.0, decimals);
+        push_separated(&mut d, cur.1, decimals);
+        let mut last = 'M';
+        for (s, span) in f.spans[k].iter().enumerate() {
+            let end = q(ring[f.breaks[(s + 1) % f.breaks.len()]]);
+            let (command, points) = match *span {
+                curves::Span::Line => ('l', vec![end]),
+                curves::Span::Cubic(c1, c2) => ('c', vec![q(c1), q(c2), end]),
+            };
+            if command != last {
+                d.push(command);
+                last = command;
+            }
+            for p in points {
+                push_separated(&mut d, p.0 - cur.0, decimals);
+                push_separated(&mut d, p.1 - cur.1, decimals);
+            }
+            cur = end;
         }
         d.push('z');
     }

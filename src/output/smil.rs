@@ -36,6 +36,11 @@ pub struct Animation {
     /// diagonal ([`super::PRECISION`]), and more where rounding to that would make an
     /// outline cross itself (the decimals are raised until it does not).
     pub decimals: Option<usize>,
+    /// Write every keyframe as cubic Béziers with one command structure (see
+    /// [`super::curves`]) instead of the polyline, within the precision's bound of it:
+    /// [`super::PRECISION`] of the drawing's diagonal, or what `decimals` rounds to where
+    /// that is coarser.
+    pub curves: bool,
 }
 
 /// Where the keyframes of an animation are placed in time.
@@ -66,6 +71,7 @@ impl Animation {
             repeat: Repeat::Count(1.0),
             easing: Easing::EaseInOut,
             decimals: None,
+            curves: false,
         }
     }
 }
@@ -128,6 +134,9 @@ pub fn animated_svg(
 pub(crate) struct Written {
     /// The keyframes.
     pub keys: Keyframes,
+    /// How far a fitted curve may stray from the polyline, when keyframes are written as
+    /// curves.
+    pub curves: Option<f64>,
     /// Decimals of written coordinates: the animation's, or the drawing's default made safe
     /// ([`safe_decimals`]).
     pub decimals: usize,
@@ -141,15 +150,41 @@ impl Written {
         let decimals = anim
             .decimals
             .unwrap_or_else(|| safe_decimals(&keys.frames, super::decimals_for(view_box)));
-        Written { keys, decimals }
+        let diag = view_box.width().hypot(view_box.height());
+        // The precision's bound: what the drawing's diagonal allows, or what the decimals asked
+        // for round to where that is coarser.
+        let rounding = std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(decimals as i32));
+        let curves = anim
+            .curves
+            .then_some((super::PRECISION * diag).max(rounding));
+        Written {
+            keys,
+            curves,
+            decimals,
+        }
     }
 
     /// The path data of layer `layer` at every keyframe (on all cores).
     pub(crate) fn path_data(&self, layer: usize) -> Vec<String> {
-        self.keys
-            .frames
-            .par_iter()
-            .map(|f| path_data(&f[layer], self.decimals))
+        let Some(tol) = self.curves else {
+            return self
+                .keys
+                .frames
+                .par_iter()
+                .map(|f| path_data(&f[layer], self.decimals))
+                .collect();
+        };
+        let rings = self.keys.frames[0][layer].len();
+        let fitted: Vec<super::curves::Fitted> = (0..rings)
+            .into_par_iter()
+            .map(|r| {
+                let frames: Vec<&Ring> = self.keys.frames.iter().map(|f| &f[layer][r]).collect();
+                super::curves::fit_ring(&frames, tol)
+            })
+            .collect();
+        (0..self.keys.frames.len())
+            .into_par_iter()
+            .map(|k| super::curve_data(&self.keys.frames[k][layer], &fitted, k, self.decimals))
             .collect()
     }
 }

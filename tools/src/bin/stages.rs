@@ -27,6 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         repeat: smil::Repeat::Count(1.0),
         easing: svgmorph::Easing::EaseInOut,
         decimals: None,
+        curves: false,
     };
     let svg = smil::animated_svg(&m, vb, (a.fill, b.fill), &anim);
     let t3 = Instant::now();
