@@ -45,7 +45,14 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
     // The depth of each C_out vertex: the length of its shortest path (0 at v_I0 and v_I1).
     let mut depth_of = vec![0.0; m + 2];
     for &(start, at, k, s) in &moving {
-        let mut path = tri.shortest_path_between(start, point_at(&part.c_in, at))?;
+        // A C_out vertex leaves by its own side of a slit, and so does one between two of them
+        // (for a C_in vertex no foot lands on), by its edge's.
+        let foot = point_at(&part.c_in, at);
+        let mut path = if s == 0.0 {
+            tri.shortest_path_from_vertex(k, foot)?
+        } else {
+            tri.shortest_path_from_edge(k, start, foot)?
+        };
         if path.len() == 1 {
             path.push(path[0]);
         }
@@ -117,7 +124,7 @@ fn feet(part: &Part, ring: &[Point], tri: &Triangulation) -> Option<Vec<f64>> {
         .into_iter()
         .flatten()
         {
-            let Some(path) = tri.shortest_path_between(p, point_at(&part.c_in, at)) else {
+            let Some(path) = tri.shortest_path_from_vertex(k, point_at(&part.c_in, at)) else {
                 continue;
             };
             let len = chain_length(&path);

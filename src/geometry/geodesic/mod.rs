@@ -432,6 +432,51 @@ impl Triangulation {
         Some(path)
     }
 
+    /// The shortest path inside the polygon from vertex `v` to a point `q` in it. Unlike
+    /// [`Self::shortest_path_between`] with the vertex's position, it leaves the vertex by the
+    /// triangles round it: where the ring passes one point twice (the two sides of a slit),
+    /// each pass starts on its own side instead of on whichever side locating the point finds.
+    pub(crate) fn shortest_path_from_vertex(&self, v: usize, q: Point) -> Option<Vec<Point>> {
+        let tq = self.locate(q)?;
+        let (v_in, pre) = self.anchor(v, v)?;
+        let mut sleeve = self
+            .tree_sleeve(self.around[v_in][0], tq, usize::MAX)
+            .ok()?;
+        // Start at the last triangle round the vertex.
+        let first = sleeve
+            .iter()
+            .rposition(|&t| self.tris[t].contains(&v_in))
+            .unwrap_or(0);
+        sleeve.drain(..first);
+        let mut path = vec![self.pts[v]];
+        path.extend(pre);
+        path.extend(self.pull(self.pts[v_in], q, &sleeve)?);
+        path.dedup();
+        Some(path)
+    }
+
+    /// The shortest path inside the polygon from `p`, a point on the ring's edge from vertex
+    /// `v` to the next, to a point `q` in it: it leaves by the triangle on that edge, so a
+    /// point on one side of a slit starts on its own side (see
+    /// [`Self::shortest_path_from_vertex`]). Where the edge is no triangle's (earcut dropped a
+    /// corner of it), as [`Self::shortest_path_between`].
+    pub(crate) fn shortest_path_from_edge(
+        &self,
+        v: usize,
+        p: Point,
+        q: Point,
+    ) -> Option<Vec<Point>> {
+        let w = (v + 1) % self.pts.len();
+        let Some(&tp) = self.around[v].iter().find(|&&t| self.tris[t].contains(&w)) else {
+            return self.shortest_path_between(p, q);
+        };
+        let tq = self.locate(q)?;
+        let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
+        let mut path = self.pull(p, q, &sleeve)?;
+        path.dedup();
+        Some(path)
+    }
+
     /// The triangles with a corner at vertex `v`, as their corner points.
     pub(crate) fn triangles_at(&self, v: usize) -> impl Iterator<Item = [Point; 3]> + '_ {
         self.around[v]

@@ -299,3 +299,37 @@ fn distances_bound_the_geodesic() {
     assert!(d[7] >= geo - 1e-9);
     assert_eq!(d[2], 0.0);
 }
+
+/// A 10 × 10 square slit open from the middle of its right side to (4, 5): the ring passes
+/// (10, 5) twice, below the slit (vertex 2) and above it (vertex 4).
+fn slit_square() -> Vec<Point> {
+    [
+        (0.0, 0.0),
+        (10.0, 0.0),
+        (10.0, 5.0),
+        (4.0, 5.0),
+        (10.0, 5.0),
+        (10.0, 10.0),
+        (0.0, 10.0),
+    ]
+    .iter()
+    .map(|&(x, y)| Point::new(x, y))
+    .collect()
+}
+
+#[test]
+fn a_path_from_a_slits_side_starts_on_that_side() {
+    let ring = slit_square();
+    let t = Triangulation::new(&ring).expect("triangulates");
+    let below = Point::new(9.0, 2.0);
+    let len = |p: Option<Vec<Point>>| chain_length(&p.expect("a path"));
+    // From the pass below the slit, straight down; from the pass above, round its tip at
+    // (4, 5): 6 + |(4, 5) − (9, 2)|.
+    let round = 6.0 + 5f64.hypot(3.0);
+    assert!((len(t.shortest_path_from_vertex(2, below)) - 1f64.hypot(3.0)).abs() < 1e-9);
+    assert!((len(t.shortest_path_from_vertex(4, below)) - round).abs() < 1e-9);
+    // The same from a point on each side's edge: (7, 5) below (edge 2 -> 3), above (edge 3 -> 4).
+    let on = Point::new(7.0, 5.0);
+    assert!((len(t.shortest_path_from_edge(2, on, below)) - 2f64.hypot(3.0)).abs() < 1e-9);
+    assert!((len(t.shortest_path_from_edge(3, on, below)) - (3.0 + 5f64.hypot(3.0))).abs() < 1e-9);
+}
