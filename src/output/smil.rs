@@ -357,7 +357,9 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
         let mut kept = Vec::with_capacity(3);
         for h in [a, b] {
             if h.stray > JUMP_SHARE * iv.stray && self.pts.len() + 2 <= n {
-                if let Some((xj, before, after)) = find_jump(self.at, h.x0, h.x1, self.tol) {
+                let ends = (&self.pts[h.f0].1, &self.pts[h.f1].1);
+                if let Some((xj, before, after)) = find_jump(self.at, (h.x0, h.x1), ends, self.tol)
+                {
                     self.pts.push((xj, before));
                     self.pts.push((xj, after));
                     let (fb, fa) = (self.pts.len() - 2, self.pts.len() - 1);
@@ -404,19 +406,24 @@ const JUMP_SHARE: f64 = 0.45;
 /// are written to 10^−6).
 const JUMP_STEPS: usize = 24;
 
-/// Where the morph `at` jumps inside [x0, x1]: the instant, and the frames just before and
-/// just after it. The interval is halved towards the half whose ends lie farther apart
-/// (the largest distance a vertex moves between them) until it is 2^−24 as wide; if the
-/// frames on either side still lie more than `tol` apart, that is a jump.
+/// Where the morph `at` jumps inside [x0, x1], whose keyframes are `f0` and `f1`: the instant,
+/// and the frames just before and just after it. The interval is halved towards the half
+/// whose ends lie farther apart (the largest distance a vertex moves between them) until it
+/// is 2^−24 as wide; if the frames on either side still lie more than `tol` apart, that is a
+/// jump. Once the ends lie within `tol` there is none: the search stops.
 fn find_jump(
     at: &(impl Fn(f64) -> Vec<Vec<Ring>> + Sync),
-    x0: f64,
-    x1: f64,
+    (x0, x1): (f64, f64),
+    (f0, f1): (&Frame, &Frame),
     tol: f64,
 ) -> Option<(f64, Frame, Frame)> {
     let (mut lo, mut hi) = (x0, x1);
-    let (mut flo, mut fhi) = (at(lo), at(hi));
+    let (mut flo, mut fhi) = (f0.clone(), f1.clone());
     for _ in 0..JUMP_STEPS {
+        // Ends already within the tolerance hold no jump worth two keyframes.
+        if apart(&flo, &fhi) <= tol {
+            return None;
+        }
         let mid = 0.5 * (lo + hi);
         let fm = at(mid);
         if apart(&flo, &fm) >= apart(&fm, &fhi) {
