@@ -20,6 +20,13 @@ fn succeeds(args: &[&str]) -> Output {
     o
 }
 
+/// What a successful morph of `from` into `to` writes to standard output, with `extra` options.
+fn morphed_stdout(from: &str, to: &str, extra: &[&str]) -> String {
+    let mut args = vec![from, to, "-o", "-"];
+    args.extend_from_slice(extra);
+    String::from_utf8(succeeds(&args).stdout).unwrap()
+}
+
 fn corpus(rel: &str) -> String {
     common::corpus().join(rel).to_string_lossy().into_owned()
 }
@@ -369,11 +376,7 @@ fn curves_keep_one_structure_and_stay_within_the_bound_of_the_polyline() {
         corpus("synthetic/body.svg"),
         corpus("synthetic/tentacles.svg"),
     );
-    let run = |extra: &[&str]| {
-        let mut args = vec![from.as_str(), to.as_str(), "-o", "-"];
-        args.extend(extra);
-        String::from_utf8(succeeds(&args).stdout).unwrap()
-    };
+    let run = |extra: &[&str]| morphed_stdout(&from, &to, extra);
     let polyline = run(&["--precision", "6"]);
     let curved = run(&["--curves"]);
     let (lines, curves) = (d_values(&polyline), d_values(&curved));
@@ -605,10 +608,7 @@ fn documents_of_different_sizes_are_fitted_by_height_unless_kept() {
         corpus("icons/ionicons/star.svg"),
     );
     let view_box = |extra: &[&str]| {
-        let mut args = vec![from.as_str(), to.as_str(), "-o", "-", "-q"];
-        args.extend_from_slice(extra);
-        let o = succeeds(&args);
-        let svg = String::from_utf8(o.stdout).unwrap();
+        let svg = morphed_stdout(&from, &to, &[&["-q"], extra].concat());
         let vb = svg.split("viewBox=\"").nth(1).unwrap();
         vb[..vb.find('"').unwrap()].to_string()
     };

@@ -11,6 +11,7 @@
 //! keyframe (bisection on its length), and the next span starts there. A span straight in
 //! every keyframe is written as a line.
 
+use crate::geometry::polygon::{chain_length, nearest_on_segment};
 use crate::geometry::{Point, Ring};
 use flo_curves::bezier::{fit_curve_cubic, Curve};
 use flo_curves::{BezierCurve, Coord2};
@@ -236,8 +237,7 @@ fn fit_one(r: &[Point], corner: &[bool], b0: usize, len: usize, tol: f64) -> Opt
     let n = r.len();
     let pts: Vec<Point> = (0..=len).map(|k| r[(b0 + k) % n]).collect();
     let (p, q) = (pts[0], pts[len]);
-    let near_chord =
-        |x: Point| crate::geometry::polygon::nearest_on_segment(x, p, q).distance(x) <= tol;
+    let near_chord = |x: Point| nearest_on_segment(x, p, q).distance(x) <= tol;
     if len == 1 || pts.iter().all(|&x| near_chord(x)) {
         return Some(Span::Line);
     }
@@ -273,7 +273,7 @@ fn fit_one(r: &[Point], corner: &[bool], b0: usize, len: usize, tol: f64) -> Opt
     let off = |x: Point| bez.nearest(x, 1e-9).distance_sq.sqrt();
     // And no loop or overshoot between them: not longer than the polyline by more than the
     // tolerance allows.
-    let polyline: f64 = pts.windows(2).map(|w| w[0].distance(w[1])).sum();
+    let polyline = chain_length(&pts);
     let fits = pts.iter().all(|&x| off(x) <= tol)
         && pts.windows(2).all(|w| off(w[0].midpoint(w[1])) <= tol)
         && bez.arclen(tol * 1e-3) <= polyline + 2.0 * tol;
@@ -295,10 +295,23 @@ mod tests {
 
     #[test]
     fn a_circle_takes_a_few_cubics_within_the_tolerance() {
-        let ring = circle(400, 10.0);
-        let f = fit_ring(&[&ring], 1e-3);
+        let (ring, tol) = (circle(400, 10.0), 1e-3);
+        let f = fit_ring(&[&ring], tol);
         assert!(f.breaks.len() <= 8, "{} breaks", f.breaks.len());
-        assert!(f.spans[0].iter().all(|s| matches!(s, Span::Cubic(..))));
+        // Every vertex of the circle lies within the tolerance of its span's cubic.
+        for (s, span) in f.spans[0].iter().enumerate() {
+            let Span::Cubic(c1, c2) = *span else {
+                panic!("span {s} is a line");
+            };
+            let (b0, b1) = (f.breaks[s], f.breaks[(s + 1) % f.breaks.len()]);
+            let bez = CubicBez::new(ring[b0], c1, c2, ring[b1]);
+            let len = (b1 + ring.len() - b0) % ring.len();
+            for k in 0..=len {
+                let p = ring[(b0 + k) % ring.len()];
+                let off = bez.nearest(p, 1e-9).distance_sq.sqrt();
+                assert!(off <= tol, "span {s}, vertex {k}: {off}");
+            }
+        }
     }
 
     #[test]

@@ -36,8 +36,9 @@ pub struct Animation {
     /// diagonal ([`super::PRECISION`]), and more where rounding to that would make an
     /// outline cross itself (the decimals are raised until it does not).
     pub decimals: Option<usize>,
-    /// Write every keyframe as cubic Béziers with one command structure (see
-    /// [`super::curves`]) instead of the polyline, within the precision's bound of it:
+    /// Write every keyframe as cubic Béziers with one command structure (the same break
+    /// vertices in every keyframe, corners kept) instead of the polyline, within the
+    /// precision's bound of it:
     /// [`super::PRECISION`] of the drawing's diagonal, or what `decimals` rounds to where
     /// that is coarser.
     pub curves: bool,
@@ -153,10 +154,9 @@ impl Written {
         let diag = view_box.width().hypot(view_box.height());
         // The precision's bound: what the drawing's diagonal allows, or what the decimals asked
         // for round to where that is coarser.
-        let rounding = std::f64::consts::FRAC_1_SQRT_2 * 10f64.powi(-(decimals as i32));
         let curves = anim
             .curves
-            .then_some((super::PRECISION * diag).max(rounding));
+            .then_some((super::PRECISION * diag).max(super::rounding_error(decimals)));
         Written {
             keys,
             curves,

@@ -331,11 +331,7 @@ impl Triangulation {
             }
         };
         // Start at the last triangle round `a` and end at the first round `b`.
-        let first = sleeve
-            .iter()
-            .rposition(|&t| self.tris[t].contains(&a))
-            .unwrap_or(0);
-        sleeve.drain(..first);
+        self.start_at_last_round(&mut sleeve, a);
         let last = sleeve
             .iter()
             .position(|&t| self.tris[t].contains(&b))
@@ -425,11 +421,7 @@ impl Triangulation {
 
     /// The shortest path inside the polygon between two points in it.
     pub(crate) fn shortest_path_between(&self, p: Point, q: Point) -> Option<Vec<Point>> {
-        let (tp, tq) = (self.locate(p)?, self.locate(q)?);
-        let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
-        let mut path = self.pull(p, q, &sleeve)?;
-        path.dedup();
-        Some(path)
+        self.path_from_triangle(self.locate(p)?, p, q)
     }
 
     /// The shortest path inside the polygon from vertex `v` to a point `q` in it. Unlike
@@ -442,12 +434,7 @@ impl Triangulation {
         let mut sleeve = self
             .tree_sleeve(self.around[v_in][0], tq, usize::MAX)
             .ok()?;
-        // Start at the last triangle round the vertex.
-        let first = sleeve
-            .iter()
-            .rposition(|&t| self.tris[t].contains(&v_in))
-            .unwrap_or(0);
-        sleeve.drain(..first);
+        self.start_at_last_round(&mut sleeve, v_in);
         let mut path = vec![self.pts[v]];
         path.extend(pre);
         path.extend(self.pull(self.pts[v_in], q, &sleeve)?);
@@ -470,11 +457,25 @@ impl Triangulation {
         let Some(&tp) = self.around[v].iter().find(|&&t| self.tris[t].contains(&w)) else {
             return self.shortest_path_between(p, q);
         };
+        self.path_from_triangle(tp, p, q)
+    }
+
+    /// The shortest path inside the polygon from `p`, in triangle `tp`, to a point `q` in it.
+    fn path_from_triangle(&self, tp: usize, p: Point, q: Point) -> Option<Vec<Point>> {
         let tq = self.locate(q)?;
         let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
         let mut path = self.pull(p, q, &sleeve)?;
         path.dedup();
         Some(path)
+    }
+
+    /// Drops the triangles of `sleeve` before the last one round vertex `v`.
+    fn start_at_last_round(&self, sleeve: &mut Vec<usize>, v: usize) {
+        let first = sleeve
+            .iter()
+            .rposition(|&t| self.tris[t].contains(&v))
+            .unwrap_or(0);
+        sleeve.drain(..first);
     }
 
     /// The triangles with a corner at vertex `v`, as their corner points.
