@@ -108,14 +108,14 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     let mut excess: Vec<f64> = morphed.iter().map(|m| m.max_perimeter_excess).collect();
     excess.sort_by(f64::total_cmp);
     let p90 = excess[(excess.len() - 1) * 9 / 10];
+    // (Measured on the outline of what is drawn: 1.46 and 1.92 when this guard was set.)
     check(
-        p90 <= 1.80,
+        p90 <= 1.55,
         format!("perimeter excess, 90th percentile {p90}"),
     );
-    // (The Electron logo's thin crossing orbits, refused until the morph was allowed a finer
-    // resampling to keep its end frames exact, break into many short pieces: 3.15.)
+    // (The worst then: Tabler box-align-bottom-right -> help.)
     check(
-        excess[excess.len() - 1] <= 3.3,
+        excess[excess.len() - 1] <= 2.1,
         format!("perimeter excess, worst {}", excess[excess.len() - 1]),
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));

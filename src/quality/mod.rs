@@ -51,6 +51,30 @@ fn as_region(rings: &[Ring]) -> Region {
     rings.iter().map(|r| vec![r.clone()]).collect()
 }
 
+/// The length of the outline of what `region` draws (nonzero fill): of the boundary between
+/// filled and unfilled, so an edge that runs out and back along itself (a part lying flat on
+/// the core, a slit of no width) or that two rings share counts for nothing.
+/// Rings of the outline thinner than [`UNSEEN_WIDTH`] of the drawing's diagonal on average
+/// (twice the area over the length) draw nothing and count for nothing either: the overlay
+/// leaves such rings of no area where two rings share an edge split at different points.
+pub fn drawn_perimeter(region: &Region) -> f64 {
+    let Some(bb) = bbox(region.iter().flatten().flatten()) else {
+        return 0.0;
+    };
+    let width = UNSEEN_WIDTH * bb.width().hypot(bb.height());
+    boolean(region, &Region::new(), OverlayRule::Subject)
+        .iter()
+        .flatten()
+        .map(|ring| (ring_length(ring), signed_area(ring).abs()))
+        .filter(|&(length, area)| 2.0 * area > width * length)
+        .map(|(length, _)| length)
+        .sum()
+}
+
+/// Mean width, as a share of the drawing's diagonal, under which an outline ring is unseen
+/// (a hundredth of a pixel at 1,000 pixels).
+const UNSEEN_WIDTH: f64 = 1e-5;
+
 fn area_with(m: &Region, r: &Region, rule: OverlayRule) -> f64 {
     if r.is_empty() {
         0.0
@@ -74,7 +98,8 @@ pub struct Frame {
     pub deepest_crossing: f64,
     /// Area folded over (winding number neither 0 nor the fill's sign) / area(A ∪ B).
     pub fold: f64,
-    /// perimeter(M) / ((1 − t) perimeter(A) + t perimeter(B)).
+    /// perimeter(M) / ((1 − t) perimeter(A) + t perimeter(B)), each the outline of what is
+    /// drawn ([`drawn_perimeter`]).
     pub perimeter_excess: f64,
     /// area(M ∩ C) / area(C) (1 without a core).
     pub core_coverage: f64,
@@ -164,14 +189,13 @@ impl<'a> Reference<'a> {
             region_area(q),
             region_area(&union),
         ];
-        let perimeter = |r: &Region| r.iter().flatten().map(|ring| ring_length(ring)).sum();
         let diag =
             bbox(union.iter().flatten().flatten()).map_or(0.0, |b| b.width().hypot(b.height()));
         Reference {
             morph,
             union,
             areas,
-            perimeters: (perimeter(&morph.a), perimeter(&morph.b)),
+            perimeters: (drawn_perimeter(&morph.a), drawn_perimeter(&morph.b)),
             depth: PROPER_DEPTH * diag,
             diag: if diag > 0.0 { diag } else { 1.0 },
         }
@@ -195,7 +219,7 @@ impl<'a> Reference<'a> {
             .collect();
         let proper = depths.iter().filter(|&&d| d > self.depth).count();
         let blend = (1.0 - t) * self.perimeters.0 + t * self.perimeters.1;
-        let perimeter: f64 = rings.iter().map(|r| ring_length(r)).sum();
+        let perimeter = drawn_perimeter(&mr);
         Frame {
             t,
             ring_lengths: rings.iter().map(|r| r.len()).collect(),
@@ -342,6 +366,29 @@ mod tests {
             Point::new(x + s, y + s),
             Point::new(x, y + s),
         ]
+    }
+
+    #[test]
+    fn the_drawn_perimeter_is_the_outline_of_what_is_filled() {
+        // Two squares side by side, each its own ring: the edge they share is no outline.
+        let two = vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.0, 0.0, 2.0)]];
+        assert!((drawn_perimeter(&two) - 12.0).abs() < 1e-6);
+        // The same edge split at other points on the two sides.
+        let mut right = square(2.0, 0.0, 2.0);
+        right.push(Point::new(2.0, 1.3));
+        let mut left = square(0.0, 0.0, 2.0);
+        left.insert(2, Point::new(2.0, 0.4));
+        assert!((drawn_perimeter(&vec![vec![left], vec![right]]) - 12.0).abs() < 1e-6);
+        // A part lying flat on the square (out and back along a line) draws nothing.
+        let mut flat = square(0.0, 0.0, 2.0);
+        flat.splice(
+            2..2,
+            [(2.0, 1.0), (3.0, 1.0), (2.0, 1.0)].map(|(x, y)| Point::new(x, y)),
+        );
+        assert!((drawn_perimeter(&vec![vec![flat]]) - 8.0).abs() < 1e-6);
+        // A crack that can be seen is outline: a gap of 0.1 between the squares.
+        let gap = vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.1, 0.0, 2.0)]];
+        assert!((drawn_perimeter(&gap) - 16.0).abs() < 1e-6);
     }
 
     #[test]

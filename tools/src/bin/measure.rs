@@ -38,8 +38,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if args.iter().any(|a| a == "--frames") {
         for f in svgmorph::quality::frames(&m, keyframes) {
             println!(
-                "t {:.4}  crossings {}  core {:.4}  outside {:.4}  fold {:.5}  absorbed left {:.4}  grown {:.4}",
-                f.t, f.crossings, f.core_coverage, f.outside, f.fold, f.absorbed_left, f.grown_so_far
+                "t {:.4}  crossings {}  core {:.4}  outside {:.4}  fold {:.5}  absorbed left {:.4}  grown {:.4}  perimeter {:.3}",
+                f.t, f.crossings, f.core_coverage, f.outside, f.fold, f.absorbed_left, f.grown_so_far, f.perimeter_excess
             );
         }
     }
