@@ -14,6 +14,7 @@
 
 use crate::chains::Part;
 use crate::geometry::geodesic::Triangulation;
+use crate::geometry::polygon::{bbox, crossing_pairs_up_to, crossings_up_to};
 use crate::geometry::Point;
 use crate::resample::{self, Sampling};
 use std::sync::Arc;
@@ -47,9 +48,65 @@ pub(crate) fn sides(part: &mut Part, sampling: &Sampling) -> Split {
 
 /// Step 4 for one part (given as flattened chains): resampled side by side ([`sides`]) and
 /// matched ([`Matching::new`]).
+///
+/// Where the resampled part cannot be triangulated because it crosses itself and the
+/// flattened one does not (a thin fold of outline, whose arms lie closer than the spacing but
+/// too near each other along it to pin each other, resampled straight across), it is
+/// resampled again with the flattened vertices round each crossing kept ([`unfold`]).
 pub(crate) fn matching(part: &mut Part, sampling: &Sampling) -> Matching {
+    let flat = part.clone();
     let split = sides(part, sampling);
-    Matching::new(part, split)
+    let mm = Matching::new(part, split);
+    if mm.tri.is_some() {
+        return mm;
+    }
+    match unfold(&flat, part, sampling) {
+        Some((unfolded, split)) => {
+            *part = unfolded;
+            Matching::new(part, split)
+        }
+        None => mm,
+    }
+}
+
+/// How many times [`unfold`] resamples a part again.
+const UNFOLDS: usize = 4;
+
+/// `flat` resampled ([`sides`]) with its vertices round the crossings of `resampled` (its
+/// resampling) kept, again until it crosses itself nowhere (at most [`UNFOLDS`] times); `None`
+/// where `flat` itself crosses, `resampled` does not, or it still crosses.
+fn unfold(flat: &Part, resampled: &Part, sampling: &Sampling) -> Option<(Part, Split)> {
+    let crossing = |p: &Part| crossing_pairs_up_to(&[part_ring(p)], usize::MAX);
+    let mut pairs = crossing(resampled);
+    if pairs.is_empty() || crossings_up_to(&[part_ring(flat)], 1) > 0 {
+        return None;
+    }
+    let mut pinned = sampling.clone();
+    let mut part = resampled.clone();
+    for _ in 0..UNFOLDS {
+        let ring = part_ring(&part);
+        for (e, f) in &pairs {
+            let ends = [e.from, e.to, f.from, f.to].map(|i| ring[i]);
+            let Some(around) = bbox(ends.iter()) else {
+                continue;
+            };
+            let around = around.inflate(sampling.spacing, sampling.spacing);
+            pinned.pins.extend(
+                flat.c_out
+                    .iter()
+                    .chain(&flat.c_in)
+                    .filter(|p| around.contains(**p))
+                    .map(|&p| crate::geometry::point_key(p)),
+            );
+        }
+        part = flat.clone();
+        let split = sides(&mut part, &pinned);
+        pairs = crossing(&part);
+        if pairs.is_empty() {
+            return Some((part, split));
+        }
+    }
+    None
 }
 
 /// How many interior vertices of each chain belong to the side of v_I0 (the rest belong to v_I1).

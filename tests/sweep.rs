@@ -157,3 +157,15 @@ fn a_front_that_crosses_the_core_briefly_loses_the_choice() {
     assert!(m.min_core_coverage >= 0.97, "core {}", m.min_core_coverage);
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }
+
+#[test]
+fn a_part_whose_resampled_outline_would_cross_itself_still_sinks_by_depth() {
+    // Tabler's bone into Heroicons' magnifying glass: where the outlines run 0.003 apart at
+    // the top of the glass, one knob's outline folds back on itself in a Z too short for
+    // resampling's pins, and resampling cut across the fold. The part could not be
+    // triangulated, so depth and taut paths were no candidates, and the projection auto took
+    // (scoring 5.1) left the core's upper arc bare for half the morph (core 0.63 as played).
+    let m = played_icons("tabler/bone.svg", "heroicons/magnifying-glass.svg");
+    assert!(m.min_core_coverage >= 0.97, "core {}", m.min_core_coverage);
+    assert_eq!(m.proper_crossing_frames, 0);
+}
