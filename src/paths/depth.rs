@@ -40,7 +40,8 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
             &own
         }
     };
-    let moving = moving_vertices(part, &feet(part, &ring, tri)?);
+    let (feet, mut walked) = feet(part, &ring, tri)?;
+    let moving = moving_vertices(part, &feet);
     let mut walks = Vec::with_capacity(moving.len());
     // The depth of each C_out vertex: the length of its shortest path (0 at v_I0 and v_I1).
     let mut depth_of = vec![0.0; m + 2];
@@ -49,7 +50,10 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
         // (for a C_in vertex no foot lands on), by its edge's.
         let foot = point_at(&part.c_in, at);
         let mut path = if s == 0.0 {
-            tri.shortest_path_from_vertex(k, foot)?
+            match walked[k - 1].take() {
+                Some(path) => path,
+                None => tri.shortest_path_from_vertex(k, foot)?,
+            }
         } else {
             tri.shortest_path_from_edge(k, start, foot)?
         };
@@ -98,9 +102,15 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
 
 /// Each interior C_out vertex's foot, as a position along C_in (vertex j at j), kept in order:
 /// of the nearest point of C_in and where the steepest descent of depth from the vertex ends,
-/// the one with the shorter path inside the part. `None` where the part has no depth or a
-/// vertex has no path.
-fn feet(part: &Part, ring: &[Point], tri: &Triangulation) -> Option<Vec<f64>> {
+/// the one with the shorter path inside the part. With each foot, the vertex's shortest path
+/// to it where the order kept the foot chosen. `None` where the part has no depth or a vertex
+/// has no path.
+#[allow(clippy::type_complexity)]
+fn feet(
+    part: &Part,
+    ring: &[Point],
+    tri: &Triangulation,
+) -> Option<(Vec<f64>, Vec<Option<Vec<Point>>>)> {
     let m = part.c_out.len() - 2;
     let i1 = m + 1;
     let mut sources: Vec<usize> = (i1..ring.len()).collect();
@@ -111,12 +121,13 @@ fn feet(part: &Part, ring: &[Point], tri: &Triangulation) -> Option<Vec<f64>> {
         return None;
     }
     let mut feet = Vec::with_capacity(m);
+    let mut walked = Vec::with_capacity(m);
     let mut last = 0.0f64;
     for (k, &p) in ring.iter().enumerate().take(m + 1).skip(1) {
         let near = nearest_on_chain(p, &part.c_in);
         let descent = tri.descent(&d, k, 1e-9 * top);
         let down = descent[descent.len() - 1];
-        let mut best: Option<(f64, f64)> = None;
+        let mut best: Option<(f64, f64, Vec<Point>)> = None;
         for at in [
             Some(near.1),
             (down.1 <= REACHED * top).then(|| nearest_on_chain(down.0, &part.c_in).1),
@@ -128,15 +139,17 @@ fn feet(part: &Part, ring: &[Point], tri: &Triangulation) -> Option<Vec<f64>> {
                 continue;
             };
             let len = chain_length(&path);
-            if best.is_none_or(|b| len < b.0) {
-                best = Some((len, at));
+            if best.as_ref().is_none_or(|b| len < b.0) {
+                best = Some((len, at, path));
             }
         }
-        let at = best?.1.max(last);
+        let (_, chosen, path) = best?;
+        let at = chosen.max(last);
         feet.push(at);
+        walked.push((at == chosen).then_some(path));
         last = at;
     }
-    Some(feet)
+    Some((feet, walked))
 }
 
 /// The moving vertices: (start, foot, C_out vertex before it, share of the way to the next),
