@@ -123,14 +123,15 @@ fn feet(
     let mut feet = Vec::with_capacity(m);
     let mut walked = Vec::with_capacity(m);
     let mut last = 0.0f64;
+    let c_in = Segments::new(&part.c_in);
     for (k, &p) in ring.iter().enumerate().take(m + 1).skip(1) {
-        let near = nearest_on_chain(p, &part.c_in);
+        let near = c_in.nearest(p);
         let descent = tri.descent(&d, k, 1e-9 * top);
         let down = descent[descent.len() - 1];
         let mut best: Option<(f64, f64, Vec<Point>)> = None;
         for at in [
             Some(near.1),
-            (down.1 <= REACHED * top).then(|| nearest_on_chain(down.0, &part.c_in).1),
+            (down.1 <= REACHED * top).then(|| c_in.nearest(down.0).1),
         ]
         .into_iter()
         .flatten()
@@ -179,19 +180,63 @@ fn moving_vertices(part: &Part, feet: &[f64]) -> Vec<(Point, f64, usize, f64)> {
     moving
 }
 
-/// The point of a chain nearest to `p`, and where it is along the chain (vertex j at j).
-fn nearest_on_chain(p: Point, chain: &[Point]) -> (Point, f64) {
-    let mut best = (f64::INFINITY, chain[0], 0.0);
-    for (j, w) in chain.windows(2).enumerate() {
-        let q = nearest_on_segment(p, w[0], w[1]);
-        let dd = p.distance_squared(q);
-        if dd < best.0 {
-            let l = w[0].distance(w[1]);
-            let f = if l > 0.0 { w[0].distance(q) / l } else { 0.0 };
-            best = (dd, q, j as f64 + f);
+/// A chain's edges in a tree of their boxes, to find the point of the chain nearest to a point
+/// without trying every edge.
+struct Segments<'a> {
+    chain: &'a [Point],
+    tree: rstar::RTree<
+        rstar::primitives::GeomWithData<rstar::primitives::Rectangle<[f64; 2]>, usize>,
+    >,
+}
+
+impl<'a> Segments<'a> {
+    fn new(chain: &'a [Point]) -> Segments<'a> {
+        let boxes = chain
+            .windows(2)
+            .enumerate()
+            .map(|(j, w)| {
+                let corner = |p: Point| [p.x, p.y];
+                let r = rstar::primitives::Rectangle::from_corners(corner(w[0]), corner(w[1]));
+                rstar::primitives::GeomWithData::new(r, j)
+            })
+            .collect();
+        Segments {
+            chain,
+            tree: rstar::RTree::bulk_load(boxes),
         }
     }
-    (best.1, best.2)
+
+    /// The point of the chain nearest to `p`, and where it is along the chain (vertex j at
+    /// j): of the nearest points of its edges, the first nearest (as trying every edge in turn
+    /// finds). Edges are tried in the order of their boxes' distance from `p`, until a box lies
+    /// further than the nearest point so far.
+    fn nearest(&self, p: Point) -> (Point, f64) {
+        let chain = self.chain;
+        // (squared distance, edge, point)
+        let mut best: Option<(f64, usize, Point)> = None;
+        for (g, box_dd) in self.tree.nearest_neighbor_iter_with_distance_2(&[p.x, p.y]) {
+            // (With a margin for rounding: trying one edge too many never changes the answer.)
+            if best.is_some_and(|b| box_dd > b.0 * (1.0 + 1e-9)) {
+                break;
+            }
+            let j = g.data;
+            let q = nearest_on_segment(p, chain[j], chain[j + 1]);
+            let dd = p.distance_squared(q);
+            if best.is_none_or(|b| dd < b.0 || (dd == b.0 && j < b.1)) {
+                best = Some((dd, j, q));
+            }
+        }
+        let Some((_, j, q)) = best else {
+            return (chain[0], 0.0);
+        };
+        let l = chain[j].distance(chain[j + 1]);
+        let f = if l > 0.0 {
+            chain[j].distance(q) / l
+        } else {
+            0.0
+        };
+        (q, j as f64 + f)
+    }
 }
 
 /// The point at position `at` along a chain (vertex j at j).
