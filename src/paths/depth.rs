@@ -257,6 +257,32 @@ mod tests {
     use super::*;
     use crate::chains::PartKind;
 
+    proptest::proptest! {
+        /// The tree of edge boxes finds what trying every edge in turn finds: the nearest
+        /// point, and on a tie the first edge's (grid points make ties at shared vertices
+        /// and between parallel edges common).
+        #[test]
+        fn the_nearest_point_of_a_chain_is_the_first_nearest(
+            chain in proptest::collection::vec((0i32..8, 0i32..8), 2..24),
+            p in (0i32..16, 0i32..16),
+        ) {
+            let chain: Vec<Point> =
+                chain.iter().map(|&(x, y)| Point::new(x as f64, y as f64)).collect();
+            let p = Point::new(p.0 as f64 * 0.5, p.1 as f64 * 0.5);
+            let mut best = (f64::INFINITY, chain[0], 0.0);
+            for (j, w) in chain.windows(2).enumerate() {
+                let q = nearest_on_segment(p, w[0], w[1]);
+                let dd = p.distance_squared(q);
+                if dd < best.0 {
+                    let l = w[0].distance(w[1]);
+                    let f = if l > 0.0 { w[0].distance(q) / l } else { 0.0 };
+                    best = (dd, q, j as f64 + f);
+                }
+            }
+            proptest::prop_assert_eq!(Segments::new(&chain).nearest(p), (best.1, best.2));
+        }
+    }
+
     /// A bump 10 wide and 4 high grown on the x axis: C_in along the axis, C_out up, across
     /// and down, vertices 0.5 apart.
     fn bump() -> Part {
