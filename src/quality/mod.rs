@@ -54,8 +54,8 @@ fn as_region(rings: &[Ring]) -> Region {
 /// The length of the outline of what `region` draws (nonzero fill): of the boundary between
 /// filled and unfilled, so an edge that runs out and back along itself (a part lying flat on
 /// the core, a slit of no width) or that two rings share counts for nothing.
-/// Rings of the outline thinner than [`UNSEEN_WIDTH`] of the drawing's diagonal on average
-/// (twice the area over the length) draw nothing and count for nothing either: the overlay
+/// Rings of the outline thinner than 10⁻⁵ of the drawing's diagonal on average (twice the
+/// area over the length) draw nothing and count for nothing either: the overlay
 /// leaves such rings of no area where two rings share an edge split at different points.
 pub fn drawn_perimeter(region: &Region) -> f64 {
     let Some(bb) = bbox(region.iter().flatten().flatten()) else {
