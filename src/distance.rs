@@ -14,7 +14,7 @@
 
 use crate::chains::Part;
 use crate::geometry::geodesic::Triangulation;
-use crate::geometry::polygon::{bbox, crossing_pairs_up_to, crossings_up_to};
+use crate::geometry::polygon::{bbox, crossing_pairs, crossings_up_to};
 use crate::geometry::Point;
 use crate::resample::{self, Sampling};
 use std::sync::Arc;
@@ -76,15 +76,13 @@ const UNFOLDS: usize = 4;
 /// resampling) kept, again until it crosses itself nowhere (at most [`UNFOLDS`] times); `None`
 /// where `flat` itself crosses, `resampled` does not, or it still crosses.
 fn unfold(flat: &Part, resampled: &Part, sampling: &Sampling) -> Option<(Part, Split)> {
-    let crossing = |p: &Part| crossing_pairs_up_to(&[part_ring(p)], usize::MAX);
-    let mut pairs = crossing(resampled);
+    let mut ring = part_ring(resampled);
+    let mut pairs = crossing_pairs(std::slice::from_ref(&ring));
     if pairs.is_empty() || crossings_up_to(&[part_ring(flat)], 1) > 0 {
         return None;
     }
     let mut pinned = sampling.clone();
-    let mut part = resampled.clone();
     for _ in 0..UNFOLDS {
-        let ring = part_ring(&part);
         for (e, f) in &pairs {
             let ends = [e.from, e.to, f.from, f.to].map(|i| ring[i]);
             let Some(around) = bbox(ends.iter()) else {
@@ -99,9 +97,10 @@ fn unfold(flat: &Part, resampled: &Part, sampling: &Sampling) -> Option<(Part, S
                     .map(|&p| crate::geometry::point_key(p)),
             );
         }
-        part = flat.clone();
+        let mut part = flat.clone();
         let split = sides(&mut part, &pinned);
-        pairs = crossing(&part);
+        ring = part_ring(&part);
+        pairs = crossing_pairs(std::slice::from_ref(&ring));
         if pairs.is_empty() {
             return Some((part, split));
         }

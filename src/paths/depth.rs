@@ -181,7 +181,9 @@ fn moving_vertices(part: &Part, feet: &[f64]) -> Vec<(Point, f64, usize, f64)> {
 }
 
 /// A chain's edges in a tree of their boxes, to find the point of the chain nearest to a point
-/// without trying every edge.
+/// without trying every edge. (Not rstar's own nearest segment, as the alignment's outline
+/// uses: the feet must be the points, and on ties the edges, that trying every edge with
+/// [`nearest_on_segment`] finds, or the paths would move by rounding.)
 struct Segments<'a> {
     chain: &'a [Point],
     tree: rstar::RTree<
