@@ -41,16 +41,24 @@ pub(crate) struct Fitted {
     pub spans: Vec<Vec<Span>>,
 }
 
+impl Fitted {
+    /// A ring of `n` vertices in `keyframes` keyframes as its polyline: every vertex a break,
+    /// every span a line.
+    pub(crate) fn polyline(n: usize, keyframes: usize) -> Fitted {
+        Fitted {
+            breaks: (0..n).collect(),
+            spans: vec![vec![Span::Line; n]; keyframes],
+        }
+    }
+}
+
 /// Fits one ring, given in every keyframe (`frames[k]`, all of one length), within `tol`.
 ///
 /// Where the curves would take as many numbers as the polyline (a cubic takes three
 /// points, a line one), the ring stays the polyline: every vertex a break, every span a line.
 pub(crate) fn fit_ring(frames: &[&Ring], tol: f64) -> Fitted {
     let n = frames.first().map_or(0, |r| r.len());
-    let polyline = || Fitted {
-        breaks: (0..n).collect(),
-        spans: frames.iter().map(|_| vec![Span::Line; n]).collect(),
-    };
+    let polyline = || Fitted::polyline(n, frames.len());
     if n < 4 || frames.iter().any(|r| r.len() != n) {
         // Too few vertices to gain anything.
         return polyline();
@@ -213,6 +221,19 @@ fn fit_span(
             }
         };
         let all_lines = fits.iter().all(|f| *f == Span::Line);
+        if !all_lines && good <= 3 {
+            // A cubic takes three points: over three edges or fewer, the edges themselves
+            // (exact, and shorter numbers) take no more.
+            for j in 0..good {
+                breaks.push((from + j) % n);
+                for s in spans.iter_mut() {
+                    s.push(Span::Line);
+                }
+            }
+            from = (from + good) % n;
+            left -= good;
+            continue;
+        }
         breaks.push(from);
         for (k, (f, r)) in fits.drain(..).zip(frames).enumerate() {
             let span = match f {

@@ -96,7 +96,7 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
 
 /// Path data for rings written as curves ([`curves`]): per ring an absolute `M` at its first
 /// break, then per span a relative `c` (control points and end, from the span's start) or
-/// `l`, and `z`; offsets between rounded absolute positions, as in [`path_data`]. Keyframe `k`
+/// `l`, and `z` (which draws a last line back to the first break); offsets between rounded absolute positions, as in [`path_data`]. Keyframe `k`
 /// of the rings `fitted` describes.
 pub(crate) fn curve_data(
     rings: &[Ring],
@@ -117,7 +117,13 @@ pub(crate) fn curve_data(
         push_separated(&mut d, cur.0, decimals);
         push_separated(&mut d, cur.1, decimals);
         let mut last = 'M';
-        for (s, span) in f.spans[k].iter().enumerate() {
+        let spans = &f.spans[k];
+        // A last line back to the first break is what `z` draws.
+        let written = match spans.last() {
+            Some(curves::Span::Line) => spans.len() - 1,
+            _ => spans.len(),
+        };
+        for (s, span) in spans[..written].iter().enumerate() {
             let end = q(ring[f.breaks[(s + 1) % f.breaks.len()]]);
             let (command, points) = match *span {
                 curves::Span::Line => ('l', vec![end]),
@@ -322,6 +328,27 @@ fn write_replacing(path: &Path, data: &[u8], sync: bool) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_ring_left_a_polyline_is_written_as_the_polyline_is() {
+        use crate::geometry::Point;
+        let ring: Ring = (0..12)
+            .map(|i| {
+                let r = if i % 2 == 0 { 10.0 } else { 6.0 };
+                let a = std::f64::consts::TAU * i as f64 / 12.0;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect();
+        let fitted = curves::Fitted::polyline(ring.len(), 1);
+        let rings = [ring];
+        assert_eq!(
+            curve_data(&rings, std::slice::from_ref(&fitted), 0, 3),
+            path_data(&rings, 3)
+        );
+        // A star is all corners: the fit leaves it a polyline.
+        let fit = curves::fit_ring(&[&rings[0]], 1e-3);
+        assert_eq!(fit.breaks, fitted.breaks);
+    }
 
     #[test]
     fn numbers_are_short_and_never_nan() {

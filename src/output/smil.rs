@@ -179,7 +179,31 @@ impl Written {
             .into_par_iter()
             .map(|r| {
                 let frames: Vec<&Ring> = self.keys.frames.iter().map(|f| &f[layer][r]).collect();
-                super::curves::fit_ring(&frames, tol)
+                let fitted = super::curves::fit_ring(&frames, tol);
+                // Curves only where they write fewer bytes than the polyline, over all
+                // keyframes (a cubic's offsets span several edges, so they take more digits).
+                let bytes = |f: &super::curves::Fitted| -> usize {
+                    frames
+                        .iter()
+                        .enumerate()
+                        .map(|(k, r)| {
+                            super::curve_data(
+                                std::slice::from_ref(*r),
+                                std::slice::from_ref(f),
+                                k,
+                                self.decimals,
+                            )
+                            .len()
+                        })
+                        .sum()
+                };
+                let polyline = super::curves::Fitted::polyline(frames[0].len(), frames.len());
+                if fitted.breaks.len() < polyline.breaks.len() && bytes(&fitted) < bytes(&polyline)
+                {
+                    fitted
+                } else {
+                    polyline
+                }
             })
             .collect();
         (0..self.keys.frames.len())
