@@ -73,9 +73,14 @@ pub(crate) fn rings_at(
     rings: &[Vec<Track>],
     parts: &[PartPaths],
     islands: &[IslandPaths],
+    windows: &[(f64, f64)],
     t: f64,
 ) -> Vec<Ring> {
-    let sections: Vec<Vec<Point>> = parts.iter().map(|p| p.section_at(t)).collect();
+    let sections: Vec<Vec<Point>> = parts
+        .iter()
+        .zip(windows)
+        .map(|(p, &(w0, w1))| p.section_at(((t - w0) / (w1 - w0)).clamp(0.0, 1.0)))
+        .collect();
     let shapes: Vec<Ring> = islands.iter().map(|i| i.ring_at(t)).collect();
     rings
         .iter()

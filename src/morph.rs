@@ -1,7 +1,7 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
 use crate::align::{self, Alignment, Motion};
-use crate::chains::{self, Layout, Part};
+use crate::chains::{self, Layout, Part, PartKind};
 use crate::distance::{self, Matching};
 use crate::error::{End, Error, NoCrossing, Result, Unsupported};
 use crate::geometry::similarity::Similarity;
@@ -159,6 +159,8 @@ pub struct Morph {
     reach: f64,
     /// Which vertices of each ring never move (what [`untangle`] leaves alone).
     fixed: Vec<Vec<bool>>,
+    /// Each part's window of morph time: it moves from the first instant to the second.
+    windows: Vec<(f64, f64)>,
 }
 
 impl Morph {
@@ -284,6 +286,11 @@ impl Morph {
             .map(|i| IslandPaths::new(&i.ring, i.present_at_start))
             .collect();
         let tracks = merge::merge(&layout, &parts, &islands);
+        // The paper's own methods keep its timing: every part over the whole morph.
+        let windows = match options.method {
+            Method::Auto | Method::Depth => windows(&layout.parts, &choices),
+            _ => vec![(0.0, 1.0); layout.parts.len()],
+        };
         let fixed = tracks
             .iter()
             .map(|ring| ring.iter().map(|t| matches!(t, Track::Fixed(_))).collect())
@@ -302,6 +309,7 @@ impl Morph {
             carry_end: carry_end(motion, offset),
             reach: sampling.reach,
             fixed,
+            windows,
         };
         Ok(morph)
     }
@@ -380,7 +388,7 @@ impl Morph {
     /// The shape at morph time `t` in [0, 1], as rings (one per outline).
     pub fn rings_at(&self, t: f64) -> Vec<Ring> {
         let t = t.clamp(0.0, 1.0);
-        let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, t);
+        let mut rings = merge::rings_at(&self.tracks, &self.parts, &self.islands, &self.windows, t);
         if t > 0.0 && t < 1.0 {
             untangle(&mut rings, &self.fixed, self.reach);
         }
@@ -439,4 +447,52 @@ fn carry_end(motion: Option<Alignment>, offset: Vec2) -> Option<Similarity> {
         }),
         None => None,
     }
+}
+
+/// Share of the morph over which absorbed parts sink: from t = 0 to this.
+const SINK: f64 = 0.7;
+
+/// Share of the morph over which grown parts grow: from t = 1 − this, to t = 1 for the deepest.
+const GROW: f64 = 0.7;
+
+/// The least share of [`GROW`] a grown part takes, however shallow it is.
+const SHALLOWEST: f64 = 0.5;
+
+/// Each part's window of morph time ([`Morph::rings_at`] runs the part from its start at the
+/// first instant to its end at the second), for `auto` and `depth` (the paper's methods run
+/// every part over the whole morph).
+///
+/// Where parts of both kinds move, absorbed parts sink over the first [`SINK`] of the morph and
+/// grown parts grow over the last [`GROW`] (where only one kind moves, over the whole morph):
+/// so the longest fronts of the two kinds are not all drawn at once (the outline of an
+/// in-between is never much longer than the blend of the two ends'). A grown part's front
+/// moves at the speed of the deepest grown part's, so a shallow one (a thin band, grown from
+/// both its sides) closes before the end instead of leaving a slit open until t = 1; it still
+/// takes at least [`SHALLOWEST`] of the window, so no part rushes.
+fn windows(parts: &[Part], choices: &[Choice]) -> Vec<(f64, f64)> {
+    // Where only one kind moves, it has the whole morph: nothing waits for the other.
+    let both = parts.iter().any(|p| p.kind == PartKind::Absorbed)
+        && parts.iter().any(|p| p.kind == PartKind::Grown);
+    let (sink, grow) = if both { (SINK, GROW) } else { (1.0, 1.0) };
+    let deepest = parts
+        .iter()
+        .zip(choices)
+        .filter(|(p, _)| p.kind == PartKind::Grown)
+        .map(|(_, c)| c.depth)
+        .fold(0.0f64, f64::max);
+    parts
+        .iter()
+        .zip(choices)
+        .map(|(p, c)| match p.kind {
+            PartKind::Absorbed => (0.0, sink),
+            PartKind::Grown => {
+                let share = if deepest > 0.0 {
+                    (c.depth / deepest).clamp(SHALLOWEST, 1.0)
+                } else {
+                    1.0
+                };
+                (1.0 - grow, 1.0 - grow + grow * share)
+            }
+        })
+        .collect()
 }

@@ -402,17 +402,21 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
     }
 }
 
-/// Whether the straight line half way from keyframe `a` to keyframe `b` crosses itself more
-/// often than the morph `m` there.
+/// Whether the straight line from keyframe `a` to keyframe `b`, half way, a quarter or three
+/// quarters of the way (a player samples an interval at many instants), crosses itself more
+/// often than the morph `m` does half way.
 fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>]) -> bool {
     use crate::geometry::polygon::crossings;
     a.iter().zip(b).zip(m).any(|((la, lb), lm)| {
-        let line: Vec<Ring> = la
-            .iter()
-            .zip(lb)
-            .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.midpoint(q)).collect())
-            .collect();
-        crossings(&line) > crossings(lm)
+        let own = crossings(lm);
+        [0.5, 0.25, 0.75].iter().any(|&s| {
+            let line: Vec<Ring> = la
+                .iter()
+                .zip(lb)
+                .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
+                .collect();
+            crossings(&line) > own
+        })
     })
 }
 
