@@ -96,8 +96,8 @@ pub fn path_data(rings: &[Ring], decimals: usize) -> String {
 
 /// Path data for rings written as curves ([`curves`]): per ring an absolute `M` at its first
 /// break, then per span a relative `c` (control points and end, from the span's start) or
-/// `l`, and `z` (which draws a last line back to the first break); offsets between rounded absolute positions, as in [`path_data`]. Keyframe `k`
-/// of the rings `fitted` describes.
+/// `l`, and `z` (which draws a last line back to the first break); offsets between rounded
+/// absolute positions, as in [`path_data`]. Keyframe `k` of the rings `fitted` describes.
 pub(crate) fn curve_data(
     rings: &[Ring],
     fitted: &[curves::Fitted],
@@ -142,6 +142,23 @@ pub(crate) fn curve_data(
         d.push('z');
     }
     d
+}
+
+/// Whether one ring, given in every keyframe, takes fewer bytes over all keyframes written as
+/// `fitted` than as its polyline ([`path_data`]): a cubic's offsets span several edges, so
+/// they take more digits than the points they stand for.
+pub(crate) fn curves_are_shorter(
+    frames: &[&Ring],
+    fitted: &curves::Fitted,
+    decimals: usize,
+) -> bool {
+    let (mut curved, mut plain) = (0, 0);
+    for (k, r) in frames.iter().enumerate() {
+        let ring = std::slice::from_ref(*r);
+        curved += curve_data(ring, std::slice::from_ref(fitted), k, decimals).len();
+        plain += path_data(ring, decimals).len();
+    }
+    curved < plain
 }
 
 /// `v` in units of the last written decimal (`scale` = 10^decimals), rounded; 0 for what is

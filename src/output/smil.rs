@@ -180,29 +180,13 @@ impl Written {
             .map(|r| {
                 let frames: Vec<&Ring> = self.keys.frames.iter().map(|f| &f[layer][r]).collect();
                 let fitted = super::curves::fit_ring(&frames, tol);
-                // Curves only where they write fewer bytes than the polyline, over all
-                // keyframes (a cubic's offsets span several edges, so they take more digits).
-                let bytes = |f: &super::curves::Fitted| -> usize {
-                    frames
-                        .iter()
-                        .enumerate()
-                        .map(|(k, r)| {
-                            super::curve_data(
-                                std::slice::from_ref(*r),
-                                std::slice::from_ref(f),
-                                k,
-                                self.decimals,
-                            )
-                            .len()
-                        })
-                        .sum()
-                };
-                let polyline = super::curves::Fitted::polyline(frames[0].len(), frames.len());
-                if fitted.breaks.len() < polyline.breaks.len() && bytes(&fitted) < bytes(&polyline)
+                let n = frames[0].len();
+                if fitted.breaks.len() < n
+                    && super::curves_are_shorter(&frames, &fitted, self.decimals)
                 {
                     fitted
                 } else {
-                    polyline
+                    super::curves::Fitted::polyline(n, frames.len())
                 }
             })
             .collect();
