@@ -22,7 +22,9 @@ pub enum Repeat {
 /// Settings of the written animation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Animation {
-    /// The most keyframes, both ends included (≥ 2); see [`Placement`].
+    /// The keyframes placed for the motion, both ends included (≥ 2); adaptive placement
+    /// adds at most half as many again where a player's straight lines would cross an
+    /// outline. See [`Placement`].
     pub keyframes: usize,
     /// Where the keyframes go.
     pub placement: Placement,
@@ -50,7 +52,8 @@ pub enum Placement {
     /// Half of them evenly, the rest one by one where a player's straight line between two
     /// keyframes strays farthest from the morph (each at the middle of its interval; first
     /// where the line would cross an outline), while it strays by more than the precision;
-    /// where the morph jumps, two keyframes at one instant.
+    /// where the morph jumps, two keyframes at one instant; then up to half as many again
+    /// where a straight line would still cross ([`keyframes`]).
     #[default]
     Adaptive,
     /// All of them evenly in wall-clock time.
@@ -258,7 +261,11 @@ pub struct Keyframes {
 /// largest distance of a vertex from its place) gets a keyframe at its middle, until `n`
 /// keyframes are placed or no interval strays by more than the rounding error of the
 /// precision. Where paths bend (round the core, along a curled part) that is where the
-/// straight lines would cut across the core.
+/// straight lines would cut across the core. An interval whose straight line crosses an
+/// outline where the morph does not comes first; once `n` are placed, up to ⌊n/2⌋ more go
+/// to such intervals alone. One shorter than a display frame at 60 frames a second that
+/// still crosses becomes a step (two keyframes at its middle, copies of its ends), which a
+/// player shows as at most one frame of the one and then the other.
 pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyframes {
     let n = anim.keyframes.max(2);
     let at = |x: f64| -> Frame {
@@ -287,17 +294,34 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         .par_iter()
         .map(|&i| placer.interval(placer.pts[i].0, placer.pts[i + 1].0, i, i + 1))
         .collect();
-    while placer.pts.len() < n {
+    // Past `n`, up to half as many again go only where a straight line would cross.
+    let cap = n + n / 2;
+    while placer.pts.len() < cap {
+        let open = placer.pts.len() < n;
         let Some((worst, _)) = intervals
             .iter()
             .enumerate()
-            .filter(|(_, iv)| iv.stray > placer.tol && iv.x1 - iv.x0 > MIN_INTERVAL)
+            .filter(|(_, iv)| {
+                iv.stray > placer.tol && iv.x1 - iv.x0 > MIN_INTERVAL && (open || iv.crosses)
+            })
             .max_by(|a, b| (a.1.crosses.cmp(&b.1.crosses)).then(a.1.stray.total_cmp(&b.1.stray)))
         else {
             break;
         };
         let iv = intervals.swap_remove(worst);
-        let halves = placer.split(iv, n);
+        // A player at 60 frames a second shows at most one frame of an interval shorter than
+        // a frame: where its straight line would still cross, the animation steps there
+        // instead (holds the first keyframe, then shows the second), which no one sees as
+        // motion and which never crosses.
+        let most = if iv.crosses { cap } else { n };
+        if iv.crosses && (iv.x1 - iv.x0) * anim.duration < DISPLAY_FRAME {
+            if placer.pts.len() + 2 > most {
+                break;
+            }
+            placer.step(&iv);
+            continue;
+        }
+        let halves = placer.split(iv, most);
         intervals.extend(halves);
     }
     // Stable: of two keyframes at one instant (a jump), the one before the jump stays first.
@@ -346,6 +370,15 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
             stray,
             crosses,
         }
+    }
+
+    /// Makes `iv` a step: two keyframes at its middle, the first a copy of its first
+    /// keyframe, the second of its last, so that a player holds one and then the other.
+    fn step(&mut self, iv: &Interval) {
+        let xm = 0.5 * (iv.x0 + iv.x1);
+        let (before, after) = (self.pts[iv.f0].1.clone(), self.pts[iv.f1].1.clone());
+        self.pts.push((xm, before));
+        self.pts.push((xm, after));
     }
 
     /// Places a keyframe in the middle of `iv` (and two at a jump in either half, while fewer
@@ -407,6 +440,10 @@ fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>]) -> bool {
 /// The shortest keyframe interval adaptive placement halves (key times are written with six
 /// decimals).
 const MIN_INTERVAL: f64 = 1e-5;
+
+/// Seconds a player at 60 frames a second shows one frame: a keyframe interval shorter than
+/// this whose straight line crosses becomes a step.
+const DISPLAY_FRAME: f64 = 1.0 / 60.0;
 
 /// The rings of every layer at one instant.
 type Frame = Vec<Vec<Ring>>;
