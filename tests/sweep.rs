@@ -174,16 +174,21 @@ fn a_part_whose_resampled_outline_would_cross_itself_still_sinks_by_depth() {
 }
 
 #[test]
-fn straight_lines_that_would_still_cross_get_keyframes_beyond_the_budget() {
+fn straight_lines_that_would_still_cross_get_keyframes_past_the_budget() {
     // Ionicons' arrow-down-circle into Remix's wechat-pay: at 60 keyframes fronts sliding
     // along a neighbour's outline still cut across it between keyframes in 11 of the 237
     // instants measured; the keyframes past the budget that go to crossing intervals alone
     // (and steps where an interval is shorter than a display frame) leave none.
-    let m = played_icons("ionicons/arrow-down-circle.svg", "remixicon/wechat-pay-fill.svg");
+    let m = played_icons(
+        "ionicons/arrow-down-circle.svg",
+        "remixicon/wechat-pay-fill.svg",
+    );
     assert_eq!(m.proper_crossing_frames, 0);
     // Ionicons' rose into Heroicons' currency-bangladeshi: an interval 1/1,500 of the morph
-    // long still crossed after five halvings (5 crossing instants); it becomes a step.
+    // long still crossed after five halvings (5 crossing instants), and while crossing
+    // intervals came first an even interval that cut across the core was never halved
+    // (core 0.979 as played, 0.9999 in the model).
     let m = played_icons("ionicons/rose.svg", "heroicons/currency-bangladeshi.svg");
     assert_eq!(m.proper_crossing_frames, 0);
-    assert!(m.min_core_coverage >= 0.97, "core {}", m.min_core_coverage);
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }

@@ -54,8 +54,8 @@ struct Args {
     #[arg(long, value_name = "N", default_value_t = svgmorph::DEFAULT_POINTS)]
     points: usize,
     /// Keyframes in the animation (half of them even, the rest where a player's straight
-    /// lines would stray from the morph, and up to half as many again where they would cross
-    /// an outline), and the frames written by --frames.
+    /// lines would stray from the morph, and up to as many again where they would cross an
+    /// outline), and the frames written by --frames.
     #[arg(long, value_name = "N", default_value_t = smil::DEFAULT_KEYFRAMES as u32, value_parser = clap::value_parser!(u32).range(2..=10000))]
     keyframes: u32,
     /// Place every keyframe evenly in time (instead of half of them where the motion needs

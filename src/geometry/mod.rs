@@ -16,7 +16,7 @@ pub(crate) mod untangle;
 
 pub use boolean::{boolean, boolean_area};
 pub use kurbo::Point;
-pub use polygon::{crossing_pairs, region_area, signed_area, EdgeRef};
+pub use polygon::{crossing_depth, crossing_pairs, region_area, signed_area, EdgeRef};
 pub use resample::resample_chain_to;
 pub use similarity::Similarity;
 

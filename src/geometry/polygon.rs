@@ -143,6 +143,25 @@ pub(crate) fn crossings_up_to(rings: &[Ring], cap: usize) -> usize {
     crossing_pairs_up_to(rings, cap).len()
 }
 
+/// How deep two crossing edges of `rings` cut into each other: of each edge, the distance of its nearer
+/// end to the other edge's line, and the smaller of the two. Edges that cross near an end
+/// (rounding, a touch) are shallow; an X is as deep as its shorter arm.
+pub fn crossing_depth(rings: &[Ring], e: &EdgeRef, f: &EdgeRef) -> f64 {
+    let (p1, p2) = (rings[e.ring][e.from], rings[e.ring][e.to]);
+    let (q1, q2) = (rings[f.ring][f.from], rings[f.ring][f.to]);
+    let to_line = |p: Point, a: Point, b: Point| {
+        let l = a.distance(b);
+        if l > 0.0 {
+            cross(a, b, p).abs() / l
+        } else {
+            p.distance(a)
+        }
+    };
+    let dp = to_line(p1, q1, q2).min(to_line(p2, q1, q2));
+    let dq = to_line(q1, p1, p2).min(to_line(q2, p1, p2));
+    dp.min(dq)
+}
+
 /// One edge of a ring, by the indices of its end vertices in the ring as given (an edge can
 /// skip repeated points).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -23,8 +23,8 @@ pub enum Repeat {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Animation {
     /// The keyframes placed for the motion, both ends included (≥ 2); adaptive placement
-    /// adds at most half as many again where a player's straight lines would cross an
-    /// outline. See [`Placement`].
+    /// adds at most as many again where a player's straight lines would cross an outline.
+    /// See [`Placement`].
     pub keyframes: usize,
     /// Where the keyframes go.
     pub placement: Placement,
@@ -50,10 +50,10 @@ pub struct Animation {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Placement {
     /// Half of them evenly, the rest one by one where a player's straight line between two
-    /// keyframes strays farthest from the morph (each at the middle of its interval; first
-    /// where the line would cross an outline), while it strays by more than the precision;
-    /// where the morph jumps, two keyframes at one instant; then up to half as many again
-    /// where a straight line would still cross ([`keyframes`]).
+    /// keyframes strays farthest from the morph (each at the middle of its interval), while
+    /// it strays by more than the precision; where the morph jumps, two keyframes at one
+    /// instant; then up to as many again where a straight line would still cross an outline
+    /// ([`keyframes`]).
     #[default]
     Adaptive,
     /// All of them evenly in wall-clock time.
@@ -261,11 +261,12 @@ pub struct Keyframes {
 /// largest distance of a vertex from its place) gets a keyframe at its middle, until `n`
 /// keyframes are placed or no interval strays by more than the rounding error of the
 /// precision. Where paths bend (round the core, along a curled part) that is where the
-/// straight lines would cut across the core. An interval whose straight line crosses an
-/// outline where the morph does not comes first; once `n` are placed, up to ⌊n/2⌋ more go
-/// to such intervals alone. One shorter than a display frame at 60 frames a second that
-/// still crosses becomes a step (two keyframes at its middle, copies of its ends), which a
-/// player shows as at most one frame of the one and then the other.
+/// straight lines would cut across the core. Once `n` are placed, up to `n` more go to
+/// intervals whose straight line crosses an outline where the morph does not (a front
+/// sliding along a bent neighbour cuts its corners), farthest straying first. One shorter
+/// than a display frame at 60 frames a second that still crosses becomes a step (two
+/// keyframes at its middle, copies of its ends), which a player shows as at most one frame
+/// of the one and then the other.
 pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyframes {
     let n = anim.keyframes.max(2);
     let at = |x: f64| -> Frame {
@@ -294,8 +295,8 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         .par_iter()
         .map(|&i| placer.interval(placer.pts[i].0, placer.pts[i + 1].0, i, i + 1))
         .collect();
-    // Past `n`, up to half as many again go only where a straight line would cross.
-    let cap = n + n / 2;
+    // Past `n`, up to as many again go only where a straight line would cross.
+    let cap = 2 * n;
     while placer.pts.len() < cap {
         let open = placer.pts.len() < n;
         let Some((worst, _)) = intervals
@@ -304,7 +305,7 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
             .filter(|(_, iv)| {
                 iv.stray > placer.tol && iv.x1 - iv.x0 > MIN_INTERVAL && (open || iv.crosses)
             })
-            .max_by(|a, b| (a.1.crosses.cmp(&b.1.crosses)).then(a.1.stray.total_cmp(&b.1.stray)))
+            .max_by(|a, b| a.1.stray.total_cmp(&b.1.stray))
         else {
             break;
         };
@@ -359,8 +360,8 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
         let (a, b) = (&self.pts[f0].1, &self.pts[f1].1);
         let stray = stray(a, b, 0.5, &mid);
         // A straight line that crosses an outline where the morph does not (a front sliding
-        // along a bent neighbour cuts its corners) comes first, however little it strays.
-        let crosses = stray > self.tol && played_crosses(a, b, &mid);
+        // along a bent neighbour cuts its corners) gets keyframes past the budget.
+        let crosses = stray > self.tol && played_crosses(a, b, &mid, self.tol);
         Interval {
             x0,
             x1,
@@ -421,18 +422,25 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
 
 /// Whether the straight line from keyframe `a` to keyframe `b`, half way, a quarter or three
 /// quarters of the way (a player samples an interval at many instants), crosses itself more
-/// often than the morph `m` does half way.
-fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>]) -> bool {
-    use crate::geometry::polygon::crossings;
+/// often than the morph `m` does half way, counting only crossings deeper than `depth` (an X
+/// shallower than rounding is not one).
+fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>], depth: f64) -> bool {
+    use crate::geometry::{crossing_depth, crossing_pairs};
+    let deep = |rings: &[Ring]| {
+        crossing_pairs(rings)
+            .iter()
+            .filter(|(e, f)| crossing_depth(rings, e, f) > depth)
+            .count()
+    };
     a.iter().zip(b).zip(m).any(|((la, lb), lm)| {
-        let own = crossings(lm);
+        let own = deep(lm);
         [0.5, 0.25, 0.75].iter().any(|&s| {
             let line: Vec<Ring> = la
                 .iter()
                 .zip(lb)
                 .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
                 .collect();
-            crossings(&line) > own
+            deep(&line) > own
         })
     })
 }

@@ -7,11 +7,11 @@
 
 pub mod played;
 
+pub use crate::geometry::crossing_depth;
+
 use crate::geometry::boolean::{boolean, boolean_area};
-use crate::geometry::polygon::{
-    bbox, cross, crossing_pairs, region_area, ring_length, signed_area, EdgeRef,
-};
-use crate::geometry::{Point, Region, Ring};
+use crate::geometry::polygon::{bbox, crossing_pairs, region_area, ring_length, signed_area};
+use crate::geometry::{Region, Ring};
 use crate::Morph;
 use i_overlay::core::overlay_rule::OverlayRule;
 
@@ -249,25 +249,6 @@ impl<'a> Reference<'a> {
     }
 }
 
-/// How deep two crossing edges of `rings` cut into each other: of each edge, the distance of its nearer
-/// end to the other edge's line, and the smaller of the two. Edges that cross near an end
-/// (rounding, a touch) are shallow; an X is as deep as its shorter arm.
-pub fn crossing_depth(rings: &[Ring], e: &EdgeRef, f: &EdgeRef) -> f64 {
-    let (p1, p2) = (rings[e.ring][e.from], rings[e.ring][e.to]);
-    let (q1, q2) = (rings[f.ring][f.from], rings[f.ring][f.to]);
-    let to_line = |p: Point, a: Point, b: Point| {
-        let l = a.distance(b);
-        if l > 0.0 {
-            cross(a, b, p).abs() / l
-        } else {
-            p.distance(a)
-        }
-    };
-    let dp = to_line(p1, q1, q2).min(to_line(p2, q1, q2));
-    let dq = to_line(q1, p1, p2).min(to_line(q2, p1, p2));
-    dp.min(dq)
-}
-
 /// Rows the fold area is measured on.
 const FOLD_ROWS: usize = 1024;
 
@@ -358,6 +339,7 @@ pub fn summarize(morph: &Morph, fs: &[Frame]) -> Measures {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Point;
 
     fn square(x: f64, y: f64, s: f64) -> Ring {
         vec![

@@ -4,7 +4,8 @@
 //! (or the model) crosses there too: to tell a crossing of rounding from one of keyframe
 //! placement.
 //!
-//! `cargo run --release -p svgmorph-tools --bin played_crossings -- A.svg B.svg`
+//! `cargo run --release -p svgmorph-tools --bin played_crossings -- A.svg B.svg [--points N] [--core]
+//!  [--draw X OUT.svg X0 Y0 X1 Y1]`
 
 use svgmorph::geometry::crossing_pairs;
 use svgmorph::output::smil;
@@ -24,7 +25,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let a = input::load(args.first().ok_or(usage)?.as_ref())?;
     let mut b = input::load(args.get(1).ok_or(usage)?.as_ref())?;
     let view_box = input::place(&a, &mut b);
-    let m = Morph::new(&a.region, &b.region, &Options::default())?;
+    let mut options = Options::default();
+    if let Some(i) = args.iter().position(|a| a == "--points") {
+        options.density = svgmorph::Density::Points(args[i + 1].parse()?);
+    }
+    let m = Morph::new(&a.region, &b.region, &options)?;
     let anim = smil::Animation::default_for(view_box);
     let svg = smil::animated_svg_layers(&[(&m, (a.fill, b.fill))], view_box, &anim);
     let tracks = played::read(&svg)?;
@@ -81,6 +86,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         out += "</svg>";
         std::fs::write(&args[i + 2], out)?;
+    }
+    // `--core`: the instants where the played frame covers less of the core than 0.995.
+    if args.iter().any(|a| a == "--core") {
+        let reference = svgmorph::quality::Reference::new(&m);
+        for x in track.instants(4) {
+            let t = track.morph_time(x, anim.easing);
+            let end = svgmorph::quality::End::Between;
+            let played = reference.frame(t, &track.at(x), end).core_coverage;
+            if played < 0.995 {
+                let model = reference.frame(t, &m.rings_at(t), end).core_coverage;
+                let (i, s) = track.interval(x);
+                println!(
+                    "x {x:.5} t {t:.4} interval {i} [{:.5}, {:.5}] s {s:.2}: core played {played:.4}, model {model:.4}",
+                    track.key_times[i],
+                    track.key_times.get(i + 1).copied().unwrap_or(1.0)
+                );
+            }
+        }
     }
     for x in track.instants(4) {
         let shown = track.at(x);
