@@ -80,6 +80,17 @@ fn corpus_pair() -> Option<(Region, Region)> {
     Some((a.region, b.region))
 }
 
+/// Ionicons' heart-half into Heroicons' cursor-arrow-rays: a taut path of one part's
+/// candidates had an edge 10⁻¹⁴ long, over which the exact overlay of auto's scoring took four
+/// seconds (now under a quarter of one).
+fn near_duplicate_pair() -> Option<(Region, Region)> {
+    let c = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/icons");
+    let a = input::load(&c.join("ionicons/heart-half.svg")).ok()?;
+    let mut b = input::load(&c.join("heroicons/cursor-arrow-rays.svg")).ok()?;
+    input::place(&a, &mut b);
+    Some((a.region, b.region))
+}
+
 fn options(points: usize) -> Options {
     Options::default().with_density(Density::Points(points))
 }
@@ -117,6 +128,12 @@ fn whole_morph(c: &mut Criterion) {
                 bench.iter(|| Morph::new(a, b, &options(n)).unwrap())
             });
         }
+    }
+    if let Some((a, b)) = near_duplicate_pair() {
+        g.bench_function(
+            "heart-half -> cursor-arrow-rays (default density)",
+            |bench| bench.iter(|| Morph::new(&a, &b, &Options::default()).unwrap()),
+        );
     }
     g.finish();
 }

@@ -1,7 +1,7 @@
 //! Boolean operations on regions (i_overlay, nonzero fill, output simplified): the overlay
 //! the alignment scores, the end-frame check and the quality measures share.
 
-use super::polygon::region_area;
+use super::polygon::{bbox, region_area};
 use super::{region_from_xy, region_to_xy, Region};
 use i_overlay::core::extract::BooleanExtractionBuffer;
 use i_overlay::core::fill_rule::FillRule;
@@ -25,6 +25,28 @@ fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
     )
 }
 
+/// Share of the drawing's diagonal within which consecutive points of a ring are one: the
+/// exact (i64) engine takes many seconds over a ring with an edge 10⁻¹⁴ long (a taut path's
+/// vertices that meet), and such an edge bounds no area.
+const DUPLICATE: f64 = 1e-12;
+
+/// `region` with every point within `eps` of the ring's last point kept left out.
+fn without_duplicates(mut region: Vec<Vec<Vec<[f64; 2]>>>, eps: f64) -> Vec<Vec<Vec<[f64; 2]>>> {
+    for ring in region.iter_mut().flatten() {
+        let mut kept: Vec<[f64; 2]> = Vec::with_capacity(ring.len());
+        for &p in ring.iter() {
+            if kept
+                .last()
+                .is_none_or(|q| (q[0] - p[0]).hypot(q[1] - p[1]) > eps)
+            {
+                kept.push(p);
+            }
+        }
+        *ring = kept;
+    }
+    region
+}
+
 /// Areas of several boolean combinations of the same two regions, from one overlay graph (the
 /// costly part, splitting segments at their crossings, is done once).
 pub(crate) fn boolean_areas<const N: usize>(
@@ -32,7 +54,18 @@ pub(crate) fn boolean_areas<const N: usize>(
     b: &Region,
     rules: [OverlayRule; N],
 ) -> [f64; N] {
-    let mut ov = plain_overlay(a, b);
+    let eps = DUPLICATE
+        * bbox(a.iter().chain(b).flatten().flatten()).map_or(0.0, |r| r.width().hypot(r.height()));
+    let (a, b) = (
+        without_duplicates(region_to_xy(a), eps),
+        without_duplicates(region_to_xy(b), eps),
+    );
+    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+        &a,
+        &b,
+        OverlayOptions::default(),
+        Solver::default(),
+    );
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];
     };
@@ -43,4 +76,23 @@ pub(crate) fn boolean_areas<const N: usize>(
 /// Area of the boolean combination of two regions.
 pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
     region_area(&boolean(a, b, rule))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_within_a_hair_of_the_last_kept_are_left_out() {
+        let ring = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1e-14], [1.0, 1.0], [0.0, 1.0]];
+        let out = without_duplicates(vec![vec![ring.clone()]], 1e-12);
+        assert_eq!(out[0][0], vec![ring[0], ring[1], ring[3], ring[4]]);
+        // Areas measured over the cleaned rings are those of the rings as given.
+        let square = vec![vec![ring
+            .iter()
+            .map(|&[x, y]| kurbo::Point::new(x, y))
+            .collect()]];
+        let [area] = boolean_areas(&square, &Region::new(), [OverlayRule::Subject]);
+        assert!((area - 1.0).abs() < 1e-12, "area {area}");
+    }
 }

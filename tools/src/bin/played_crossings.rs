@@ -30,7 +30,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         options.density = svgmorph::Density::Points(args[i + 1].parse()?);
     }
     let m = Morph::new(&a.region, &b.region, &options)?;
-    let anim = smil::Animation::default_for(view_box);
+    let mut anim = smil::Animation::default_for(view_box);
+    if let Some(i) = args.iter().position(|a| a == "--decimals") {
+        anim.decimals = Some(args[i + 1].parse()?);
+    }
     let svg = smil::animated_svg_layers(&[(&m, (a.fill, b.fill))], view_box, &anim);
     let tracks = played::read(&svg)?;
     let track = &tracks[0];
@@ -87,15 +90,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         out += "</svg>";
         std::fs::write(&args[i + 2], out)?;
     }
-    // `--core`: the instants where the played frame covers less of the core than 0.995.
+    // `--core`: the instants where the played frame covers less of the core than 0.995 or its
+    // perimeter excess is over 1.7.
     if args.iter().any(|a| a == "--core") {
         let reference = svgmorph::quality::Reference::new(&m);
         for x in track.instants(4) {
             let t = track.morph_time(x, anim.easing);
             let end = svgmorph::quality::End::Between;
-            let played = reference.frame(t, &track.at(x), end).core_coverage;
-            if played < 0.995 {
-                let model = reference.frame(t, &m.rings_at(t), end).core_coverage;
+            let pf = reference.frame(t, &track.at(x), end);
+            let played = pf.core_coverage;
+            if played < 0.995 || pf.perimeter_excess > 1.7 {
+                let mr = m.rings_at(t);
+                let pr = track.at(x);
+                let apart = mr
+                    .iter()
+                    .zip(&pr)
+                    .flat_map(|(a, b)| a.iter().zip(b).map(|(p, q)| p.distance(*q)))
+                    .fold(0.0f64, f64::max);
+                println!(
+                    "    rings {} / {}, farthest apart {apart:.5}",
+                    mr.len(),
+                    pr.len()
+                );
+                let mf = reference.frame(t, &mr, end);
+                let model = mf.core_coverage;
+                println!(
+                    "    perimeter excess played {:.3}, model {:.3}",
+                    pf.perimeter_excess, mf.perimeter_excess
+                );
                 let (i, s) = track.interval(x);
                 println!(
                     "x {x:.5} t {t:.4} interval {i} [{:.5}, {:.5}] s {s:.2}: core played {played:.4}, model {model:.4}",
