@@ -192,3 +192,16 @@ fn straight_lines_that_would_still_cross_get_keyframes_past_the_budget() {
     assert_eq!(m.proper_crossing_frames, 0);
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
+
+#[test]
+fn slivers_a_moved_shape_leaves_do_not_count_as_growth() {
+    // Remix's arrow-left turned onto arrow-right-down: the turned source covers the
+    // destination but for slivers of 5 × 10⁻⁶ of their union, and rounding the written
+    // numbers made the slivers' "growth" step back by 61 % of their area.
+    let m = played_icons(
+        "remixicon/arrow-left-fill.svg",
+        "remixicon/arrow-right-down-fill.svg",
+    );
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+}

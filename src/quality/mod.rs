@@ -169,6 +169,11 @@ pub struct Reference<'a> {
     diag: f64,
 }
 
+/// Share of the area of A ∪ B under which the absorbed or the grown parts together count as
+/// none: their share left or grown (and so the step back of growth) is not measured. Writing
+/// every vertex within 1/10,000 of the diagonal moves an outline's area by more than this.
+pub const NEGLIGIBLE_PART: f64 = 1e-5;
+
 /// How deep, as a share of the drawing's diagonal, two edges must cross to count as a proper
 /// crossing (an X beyond rounding).
 pub const PROPER_DEPTH: f64 = 2e-4;
@@ -183,12 +188,18 @@ impl<'a> Reference<'a> {
         // measured there, against the frame with its share of the move taken back out.
         let placed = morph.placed_destination();
         let union = boolean(&morph.a, &placed, OverlayRule::Union);
-        let areas = [
-            region_area(c),
-            region_area(p),
-            region_area(q),
-            region_area(&union),
-        ];
+        let au = region_area(&union);
+        // Parts of no area to speak of (slivers left where a moved shape lands almost exactly
+        // on the other) are not measured: their growth is rounding.
+        let part = |r: &Region| {
+            let a = region_area(r);
+            if a > NEGLIGIBLE_PART * au {
+                a
+            } else {
+                0.0
+            }
+        };
+        let areas = [region_area(c), part(p), part(q), au];
         let diag =
             bbox(union.iter().flatten().flatten()).map_or(0.0, |b| b.width().hypot(b.height()));
         Reference {

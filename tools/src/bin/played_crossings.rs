@@ -41,6 +41,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let diag = view_box.width().hypot(view_box.height());
     let depth = 2e-4 * diag;
     println!("{} keyframes", track.key_times.len());
+    {
+        use svgmorph::geometry::region_area;
+        let o = m.overlap();
+        println!(
+            "areas: core {:.6}, absorbed {:.3e}, grown {:.3e}",
+            region_area(&o.core),
+            region_area(&o.absorbed),
+            region_area(&o.grown)
+        );
+    }
     // `--draw X OUT.svg X0 Y0 X1 Y1`: the played frame at wall time X (solid) over the model at
     // the same morph time (dashed), and the two keyframes around it (faint), in that window.
     if let Some(i) = args.iter().position(|a| a == "--draw") {
