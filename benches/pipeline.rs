@@ -72,23 +72,27 @@ fn spiral_pair() -> (Region, Region) {
     (a, b)
 }
 
-fn corpus_pair() -> Option<(Region, Region)> {
-    let c = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let a = input::load(&c.join("body.svg")).ok()?;
-    let mut b = input::load(&c.join("tentacles.svg")).ok()?;
+/// Two files of the repository (paths from its root), the second placed onto the first.
+fn file_pair(a: &str, b: &str) -> Option<(Region, Region)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let a = input::load(&root.join(a)).ok()?;
+    let mut b = input::load(&root.join(b)).ok()?;
     input::place(&a, &mut b);
     Some((a.region, b.region))
+}
+
+fn corpus_pair() -> Option<(Region, Region)> {
+    file_pair("examples/body.svg", "examples/tentacles.svg")
 }
 
 /// Ionicons' heart-half into Heroicons' cursor-arrow-rays: a taut path of one part's
 /// candidates had an edge 10⁻¹⁴ long, over which the exact overlay of auto's scoring took four
 /// seconds (now under a quarter of one).
 fn near_duplicate_pair() -> Option<(Region, Region)> {
-    let c = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/icons");
-    let a = input::load(&c.join("ionicons/heart-half.svg")).ok()?;
-    let mut b = input::load(&c.join("heroicons/cursor-arrow-rays.svg")).ok()?;
-    input::place(&a, &mut b);
-    Some((a.region, b.region))
+    file_pair(
+        "tests/corpus/icons/ionicons/heart-half.svg",
+        "tests/corpus/icons/heroicons/cursor-arrow-rays.svg",
+    )
 }
 
 fn options(points: usize) -> Options {

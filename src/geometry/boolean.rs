@@ -16,14 +16,21 @@ pub fn boolean(a: &Region, b: &Region, rule: OverlayRule) -> Region {
 
 /// An overlay of two regions with i_overlay's default options (output simplified).
 fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
-    let (a, b) = (region_to_xy(a), region_to_xy(b));
+    overlay_of(&region_to_xy(a), &region_to_xy(b))
+}
+
+/// The overlay of two regions given as i_overlay's nested arrays, default options.
+fn overlay_of(a: &XyRegion, b: &XyRegion) -> FloatOverlay<[f64; 2], i64> {
     FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
-        &a,
-        &b,
+        a,
+        b,
         OverlayOptions::default(),
         Solver::default(),
     )
 }
+
+/// A region as i_overlay's nested arrays: shapes, their rings, their points.
+type XyRegion = Vec<Vec<Vec<[f64; 2]>>>;
 
 /// Share of the drawing's diagonal within which consecutive points of a ring are one: the
 /// exact (i64) engine takes many seconds over a ring with an edge 10⁻¹⁴ long (a taut path's
@@ -31,7 +38,7 @@ fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
 const DUPLICATE: f64 = 1e-12;
 
 /// `region` with every point within `eps` of the ring's last point kept left out.
-fn without_duplicates(mut region: Vec<Vec<Vec<[f64; 2]>>>, eps: f64) -> Vec<Vec<Vec<[f64; 2]>>> {
+fn without_duplicates(mut region: XyRegion, eps: f64) -> XyRegion {
     for ring in region.iter_mut().flatten() {
         let mut kept: Vec<[f64; 2]> = Vec::with_capacity(ring.len());
         for &p in ring.iter() {
@@ -60,12 +67,7 @@ pub(crate) fn boolean_areas<const N: usize>(
         without_duplicates(region_to_xy(a), eps),
         without_duplicates(region_to_xy(b), eps),
     );
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
-        &a,
-        &b,
-        OverlayOptions::default(),
-        Solver::default(),
-    );
+    let mut ov = overlay_of(&a, &b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];
     };

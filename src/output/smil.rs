@@ -433,14 +433,16 @@ fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>], depth: f64)
             .count()
     };
     a.iter().zip(b).zip(m).any(|((la, lb), lm)| {
-        let own = deep(lm);
+        // The morph's own crossings are counted only where a line has some (most have none).
+        let mut own = None;
         [0.5, 0.25, 0.75].iter().any(|&s| {
             let line: Vec<Ring> = la
                 .iter()
                 .zip(lb)
                 .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
                 .collect();
-            deep(&line) > own
+            let here = deep(&line);
+            here > 0 && here > *own.get_or_insert_with(|| deep(lm))
         })
     })
 }

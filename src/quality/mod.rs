@@ -171,7 +171,7 @@ pub struct Reference<'a> {
 
 /// Share of the area of A ∪ B under which the absorbed or the grown parts together count as
 /// none: their share left or grown (and so the step back of growth) is not measured. Writing
-/// every vertex within 1/10,000 of the diagonal moves an outline's area by more than this.
+/// every vertex within 1/10,000 of the diagonal can move an outline's area by more than this.
 pub const NEGLIGIBLE_PART: f64 = 1e-5;
 
 /// How deep, as a share of the drawing's diagonal, two edges must cross to count as a proper
