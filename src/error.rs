@@ -138,9 +138,6 @@ pub enum Unsupported {
         /// The share of its area it would miss or add.
         share: f64,
     },
-    /// A part stays attached to the overlap along several stretches after cutting.
-    #[error("a part touches the overlap along {0} separate stretches; this version needs each part attached once")]
-    Stretches(usize),
     /// A part runs round a piece of the overlap it does not fill.
     #[error("a part around a piece of the overlap is not supported yet")]
     AroundOverlap,

@@ -157,3 +157,26 @@ fn a_hole_shrinks_onto_a_smaller_hole_inside_it() {
         s.end_error
     );
 }
+
+#[test]
+fn a_part_filling_a_hole_of_the_core_keeps_all_its_holes() {
+    // A square with two small holes into a square frame whose hole holds both: the source's
+    // middle fills the core's hole round two holes of its own. The second hole was joined to
+    // the first's slit walked the wrong way, filled at the start (source off by 2 %).
+    let a = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
+        <path fill-rule="evenodd" d="M2 2h20v20h-20z M7 10h3v4h-3z M14 10h3v4h-3z"/></svg>"#;
+    let b = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
+        <path fill-rule="evenodd" d="M2 2h20v20h-20z M5 5h14v14h-14z"/></svg>"#;
+    let morphed = svgmorph::Scene::from_svg(a, b)
+        .and_then(|s| s.morph(&Options::default().with_motion(svgmorph::Motion::Off)))
+        .expect("morphs");
+    let m = &morphed.layers[0].0;
+    let s = summarize(m, &frames_at(m, &[0.0, 0.25, 0.5, 0.75, 1.0]));
+    assert!(s.constant_structure);
+    assert!(
+        s.start_error < 0.002 && s.end_error < 0.002,
+        "ends off by {} and {}",
+        s.start_error,
+        s.end_error
+    );
+}

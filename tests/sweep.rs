@@ -205,3 +205,35 @@ fn slivers_a_moved_shape_leaves_do_not_count_as_growth() {
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
+
+#[test]
+fn parts_no_single_cut_takes_apart_still_morph() {
+    // Ionicons' diamond into Tabler's sign-left: the sign's bar and post minus the diamond is
+    // one part attached to four facets; the cut between its first two stretches ran along the
+    // outline both ways, and the pair was refused ("attached along 4 stretches"). A cut
+    // between the next two stretches takes it apart.
+    for (a, b) in [
+        ("ionicons/diamond.svg", "tabler/sign-left.svg"),
+        ("tabler/sign-left.svg", "ionicons/diamond.svg"),
+    ] {
+        let m = played_icons(a, b);
+        assert!(
+            m.min_core_coverage >= 0.99,
+            "{a} -> {b}: core {}",
+            m.min_core_coverage
+        );
+        assert_eq!(m.proper_crossing_frames, 0, "{a} -> {b}");
+    }
+    // Remix's heavy-showers into Heroicons' globe: the cloud minus the globe's cells is a
+    // lattice round nine of them, where the region nearest one cell is bounded by several
+    // midlines at once (refused, "attached along 12 stretches"); and a piece of it round a
+    // cell also owns a core triangle of three edges that touches the cell at a point, which
+    // it now leaves as shared outline.
+    let m = played_icons(
+        "remixicon/heavy-showers-fill.svg",
+        "heroicons/globe-alt.svg",
+    );
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    assert_eq!(m.proper_crossing_frames, 0);
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
+}

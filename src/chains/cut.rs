@@ -105,32 +105,61 @@ pub(super) fn cut_apart_at(
             return cut_apart_at(&r, core_edges, pinches, depth + 1);
         }
     }
+    let sides = one_cut(ring, &outs, core_edges);
+    if sides.is_none() {
+        // No single cut takes a stretch off: cut along every line midway at once.
+        if let Some(pieces) = voronoi_pieces(ring, &outs, &on_core) {
+            let fewer = |r: &Ring| stretches(r) < outs.len();
+            if pieces.iter().all(fewer) {
+                return pieces
+                    .iter()
+                    .flat_map(|r| cut_apart_at(r, core_edges, pinches, depth + 1))
+                    .collect();
+            }
+        }
+    }
+    cut_further(ring, sides, core_edges, pinches, depth)
+}
+
+/// The two sides of one cut that leaves each attached along fewer of the outside stretches
+/// `outs` than the whole: the shortest cut between two stretches next to each other, unless
+/// it runs along the outline (round a core stretch that bulges into the part, or down a thin
+/// band between two stretches), then the line midway between the core stretch they bound and
+/// the rest. The first two stretches first; where neither cut is true, the next two, and so on.
+fn one_cut(
+    ring: &Ring,
+    outs: &[(usize, usize)],
+    core_edges: &HashSet<(Key, Key)>,
+) -> Option<(Ring, Ring)> {
+    let n = ring.len();
+    let on_core = |i: usize| core_edges.contains(&edge_key(ring[i], ring[(i + 1) % n]));
+    let stretches = |r: &Ring| outside_stretches(r, core_edges).len();
     let interior = |(s, e): (usize, usize)| {
         let len = (e + n - s) % n;
         (1..len).map(move |k| (s + k) % n)
     };
-    let (a, b) = (outs[0], outs[1]);
-    let mut best: Option<(f64, usize, usize)> = None;
-    for x in interior(a) {
-        for y in interior(b) {
-            let d = ring[x].distance_squared(ring[y]);
-            if best.is_none_or(|(bd, _, _)| d < bd) {
-                best = Some((d, x, y));
-            }
-        }
-    }
-    // The shortest cut between the first two outside stretches, unless it runs along the
-    // outline (round a core stretch that bulges into the part, or down a thin band between
-    // two stretches): then the line midway between the stretches.
-    // A cut must leave each side attached along fewer stretches than the whole.
     let fewer = |(one, other): &(Ring, Ring)| {
         (1..outs.len()).contains(&stretches(one)) && (1..outs.len()).contains(&stretches(other))
     };
-    let sides = best
-        .and_then(|(_, x, y)| shortest_cut(ring, x, y, core_edges))
-        .filter(fewer)
-        .or_else(|| midline_split(ring, &outs, &on_core, &fewer));
-    cut_further(ring, sides, core_edges, pinches, depth)
+    let attempt = |k: usize| {
+        let rotated: Vec<(usize, usize)> = (0..outs.len())
+            .map(|j| outs[(k + j) % outs.len()])
+            .collect();
+        let (a, b) = (rotated[0], rotated[1]);
+        let mut best: Option<(f64, usize, usize)> = None;
+        for x in interior(a) {
+            for y in interior(b) {
+                let d = ring[x].distance_squared(ring[y]);
+                if best.is_none_or(|(bd, _, _)| d < bd) {
+                    best = Some((d, x, y));
+                }
+            }
+        }
+        best.and_then(|(_, x, y)| shortest_cut(ring, x, y, core_edges))
+            .filter(fewer)
+            .or_else(|| midline_split(ring, &rotated, &on_core, &fewer))
+    };
+    (0..outs.len()).find_map(attempt)
 }
 
 /// The pieces of both sides of a cut, each cut further; the ring itself if it had no cut.
@@ -270,24 +299,7 @@ pub(super) fn zero_cut(
     let tri = crate::geometry::geodesic::Triangulation::new(ring)?;
     let (d1, d2) = (tri.distances_from(first), tri.distances_from(rest));
     let f: Vec<f64> = d1.iter().zip(&d2).map(|(a, b)| a - b).collect();
-    // The ring edge a boundary edge of the triangulation lies on where it passes `p`: the edge
-    // itself, or one of the collinear ring edges it spans.
-    use kurbo::ParamCurveNearest;
-    let edge_at = |(u, v): (usize, usize), p: Point| {
-        let (s, len) = if (v + n - u) % n <= (u + n - v) % n {
-            (u, (v + n - u) % n)
-        } else {
-            (v, (u + n - v) % n)
-        };
-        (0..len.max(1)).map(|k| (s + k) % n).min_by(|&x, &y| {
-            let d = |i: usize| {
-                kurbo::Line::new(ring[i], ring[(i + 1) % n])
-                    .nearest(p, 1e-9)
-                    .distance_sq
-            };
-            d(x).total_cmp(&d(y))
-        })
-    };
+    let edge_at = |e: (usize, usize), p: Point| ring_edge_at(ring, e, p);
     let mut starts: Vec<(usize, usize)> = tri
         .boundary_edges()
         .filter(|&(a, b)| (f[a] > 0.0) != (f[b] > 0.0))
@@ -331,4 +343,157 @@ pub(super) fn zero_cut(
         }
     }
     None
+}
+
+/// The ring edge a boundary edge `(u, v)` of a triangulation of `ring` lies on where it passes
+/// `p`: the edge itself, or one of the collinear ring edges it spans.
+fn ring_edge_at(ring: &Ring, (u, v): (usize, usize), p: Point) -> Option<usize> {
+    use kurbo::ParamCurveNearest;
+    let n = ring.len();
+    let (s, len) = if (v + n - u) % n <= (u + n - v) % n {
+        (u, (v + n - u) % n)
+    } else {
+        (v, (u + n - v) % n)
+    };
+    (0..len.max(1)).map(|k| (s + k) % n).min_by(|&x, &y| {
+        let d = |i: usize| {
+            kurbo::Line::new(ring[i], ring[(i + 1) % n])
+                .nearest(p, 1e-9)
+                .distance_sq
+        };
+        d(x).total_cmp(&d(y))
+    })
+}
+
+/// The pieces of a part cut along every line where it is as far (inside it) from its first
+/// stretch of core as from all the others: the piece nearer the first stretch keeps it, each
+/// other piece the stretches nearest it. Where the stretches lie round holes of the part (a
+/// lattice between pieces of the core), the region nearest one stretch is bounded by several
+/// such lines, and no single cut ([`midline_split`]) takes it off. `None` when a line cannot
+/// be traced, ends on the core, or the pieces are no true partition of the ring.
+pub(super) fn voronoi_pieces(
+    ring: &Ring,
+    outs: &[(usize, usize)],
+    on_core: &dyn Fn(usize) -> bool,
+) -> Option<Vec<Ring>> {
+    let n = ring.len();
+    let (s0, _) = outs[0];
+    let (_, el) = outs[outs.len() - 1];
+    let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
+    let touches = |v: usize| on_core(v) || on_core((v + n - 1) % n);
+    let (first, rest): (Vec<usize>, Vec<usize>) = (0..n)
+        .filter(|&v| touches(v))
+        .partition(|&v| within(v, el, s0));
+    if first.is_empty() || rest.is_empty() {
+        return None;
+    }
+    let tri = crate::geometry::geodesic::Triangulation::new_within(ring, 1e-4)?;
+    let (d1, d2) = (tri.distances_from(&first), tri.distances_from(&rest));
+    let f: Vec<f64> = d1.iter().zip(&d2).map(|(a, b)| a - b).collect();
+    // Every zero line, once: (ring edge, point) at each end, and the points between.
+    let mut chords: Vec<Chord> = Vec::new();
+    let mut seen: HashSet<(Key, Key)> = HashSet::default();
+    let crossing: Vec<(usize, usize)> = tri
+        .boundary_edges()
+        .filter(|&(a, b)| (f[a] > 0.0) != (f[b] > 0.0))
+        .collect();
+    for (a, b) in crossing {
+        let (line, last) = tri.zero_line(&f, a, b)?;
+        let (p, q) = (line[0], line[line.len() - 1]);
+        if !seen.insert(edge_key(p, q)) {
+            continue;
+        }
+        let (i, j) = (ring_edge_at(ring, (a, b), p)?, ring_edge_at(ring, last, q)?);
+        if on_core(i) || on_core(j) {
+            return None;
+        }
+        chords.push(Chord {
+            from: (i, p),
+            to: (j, q),
+            between: line[1..line.len() - 1].to_vec(),
+        });
+    }
+    if chords.is_empty() {
+        return None;
+    }
+    let faces = faces_of(ring, &chords);
+    let parts: Vec<Ring> = faces.into_iter().filter(|r| r.len() >= 3).collect();
+    let w = signed_area(ring);
+    let total: f64 = parts.iter().map(|r| signed_area(r) / w).sum();
+    let ok = parts.len() == chords.len() + 1
+        && parts.iter().all(|r| signed_area(r) / w > 1e-6)
+        && (total - 1.0).abs() < 1e-6
+        && crate::geometry::polygon::crossings_up_to(&parts, 1) == 0;
+    ok.then_some(parts)
+}
+
+/// A line across a ring from a point on one of its edges to a point on another: (ring edge,
+/// point) at each end, and the points between.
+struct Chord {
+    from: (usize, Point),
+    to: (usize, Point),
+    between: Vec<Point>,
+}
+
+/// The faces `ring` is cut into by `chords` (no two crossing): walking the ring forward and
+/// turning onto a chord wherever one starts or ends.
+fn faces_of(ring: &Ring, chords: &[Chord]) -> Vec<Ring> {
+    // The ring with the chords' ends inserted, and for each inserted point its chord's other end
+    // and the points between, in the order walked from here.
+    let mut ends: Vec<(usize, f64, usize, bool)> = Vec::new();
+    for (c, chord) in chords.iter().enumerate() {
+        for (start, (i, p)) in [(true, chord.from), (false, chord.to)] {
+            ends.push((i, ring[i].distance_squared(p), c, start));
+        }
+    }
+    ends.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    let mut pts: Vec<Point> = Vec::new();
+    let mut at: HashMap<(usize, bool), usize> = HashMap::default();
+    let mut k = 0;
+    for (v, p) in ring.iter().enumerate() {
+        pts.push(*p);
+        while k < ends.len() && ends[k].0 == v {
+            let (_, _, c, start) = ends[k];
+            let point = if start {
+                chords[c].from.1
+            } else {
+                chords[c].to.1
+            };
+            at.insert((c, start), pts.len());
+            pts.push(point);
+            k += 1;
+        }
+    }
+    let m = pts.len();
+    let mut jump: HashMap<usize, (usize, Vec<Point>)> = HashMap::default();
+    for (c, chord) in chords.iter().enumerate() {
+        let (s, e) = (at[&(c, true)], at[&(c, false)]);
+        jump.insert(s, (e, chord.between.clone()));
+        jump.insert(e, (s, chord.between.iter().rev().copied().collect()));
+    }
+    let mut walked = vec![false; m];
+    let mut faces = Vec::new();
+    for start in 0..m {
+        if walked[start] {
+            continue;
+        }
+        let mut face = Vec::new();
+        let mut u = start;
+        for _ in 0..=m {
+            if walked[u] {
+                break;
+            }
+            walked[u] = true;
+            face.push(pts[u]);
+            let mut next = (u + 1) % m;
+            if let Some((other, between)) = jump.get(&next) {
+                face.push(pts[next]);
+                face.extend(between);
+                next = *other;
+            }
+            u = next;
+        }
+        faces.push(face);
+    }
+    faces
 }

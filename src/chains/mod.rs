@@ -13,6 +13,8 @@ use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 mod cut;
 mod slit;
+#[cfg(test)]
+mod tests;
 
 use cut::*;
 use slit::*;
@@ -111,8 +113,8 @@ fn edge_key(a: Point, b: Point) -> (Key, Key) {
 /// core ring along one stretch morphs by its paths; a part that touches no core ring (an
 /// island) or that fills a hole of the core entirely becomes an [`Island`] that grows from, or
 /// shrinks to, a point inside it. A part attached along several stretches, or along a hole of
-/// its own, is cut into parts attached along one each (see `cut_apart`); one that cannot be
-/// cut is reported as unsupported.
+/// its own, is cut into parts attached along one each (see `cut_apart`); where no cut takes a
+/// stretch off, the part keeps its longest and leaves the others (see `attach_once`).
 pub fn layout(ov: &Overlap) -> Result<Layout> {
     layout_with(ov, true, 0.0)
 }
@@ -132,7 +134,8 @@ pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<
     let pieces = cut_pieces(kept, &core_edges, &pinches(&core_rings));
     let (gaps, pieces) = closed_off(pieces, &core_rings);
     let all: Vec<(PartKind, &Vec<Ring>)> = pieces.iter().map(|(k, s)| (*k, s)).collect();
-    let labels = owners(&core_rings, &all);
+    let mut labels = owners(&core_rings, &all);
+    attach_once(&mut labels, &core_rings);
     let whole = |k: usize| {
         labels[k]
             .first()
@@ -168,20 +171,13 @@ pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<
         layout.push_island(kind, shape[0].clone(), present_at_start);
     }
     for (i, &(kind, shape)) in all.iter().enumerate() {
-        match used[i] {
-            0 => {
-                // An island: a component of A or B that does not touch the core; its holes are
-                // joined to its outline by slits.
-                let ring = spliced_ring(&shape[0], &shape[1..], signed_area(&shape[0]));
-                layout.push_island(kind, ring, kind == PartKind::Absorbed);
-            }
-            1 => {}
-            n => {
-                return Err(Error::Unsupported {
-                    pair: None,
-                    reason: Unsupported::Stretches(n),
-                })
-            }
+        // Every part owns one run of core edges at most (`attach_once`).
+        debug_assert!(used[i] <= 1);
+        if used[i] == 0 {
+            // An island: a component of A or B that does not touch the core; its holes are
+            // joined to its outline by slits.
+            let ring = spliced_ring(&shape[0], &shape[1..], signed_area(&shape[0]));
+            layout.push_island(kind, ring, kind == PartKind::Absorbed);
         }
     }
     Ok(layout)
@@ -362,6 +358,53 @@ fn closed_off(
     pieces.into_iter().partition(|(_, s)| closed_off(s))
 }
 
+/// Leaves every part attached along one run of core edges: where cutting left a part owning
+/// several (round two pieces of the core that touch at a point, or along a stretch no cut
+/// could take off), the longest stays its C_in and the others become shared outline, which
+/// the part leaves (or reaches) as it sinks into (or grows from) its C_in. Their core stays
+/// where it is, so the morph keeps both ends exact; a gap opens (or closes) there instead of
+/// the pair being refused.
+fn attach_once(labels: &mut [Vec<Option<usize>>], core_rings: &[&Ring]) {
+    // Every maximal run of edges one part owns: (part, length, core ring, edges).
+    let mut runs: Vec<(usize, f64, usize, Vec<usize>)> = Vec::new();
+    for (k, l) in labels.iter().enumerate() {
+        let n = l.len();
+        let start = (0..n).find(|&e| l[e] != l[(e + n - 1) % n]).unwrap_or(0);
+        let mut e = 0;
+        while e < n {
+            let first = (start + e) % n;
+            let mut edges = vec![first];
+            while e + 1 < n && l[(start + e + 1) % n] == l[first] {
+                e += 1;
+                edges.push((start + e) % n);
+            }
+            e += 1;
+            if let Some(i) = l[first] {
+                let r = core_rings[k];
+                let len = edges
+                    .iter()
+                    .map(|&j| r[j].distance(r[(j + 1) % r.len()]))
+                    .sum();
+                runs.push((i, len, k, edges));
+            }
+        }
+    }
+    let mut longest: HashMap<usize, (f64, usize)> = HashMap::default();
+    for (at, &(i, len, _, _)) in runs.iter().enumerate() {
+        let best = longest.entry(i).or_insert((len, at));
+        if len > best.0 {
+            *best = (len, at);
+        }
+    }
+    for (at, (i, _, k, edges)) in runs.iter().enumerate() {
+        if longest[i].1 != at {
+            for &e in edges {
+                labels[*k][e] = None;
+            }
+        }
+    }
+}
+
 /// For every edge of every core ring, in ring order, the part that owns it (whose outline,
 /// holes included, has it), if any.
 fn owners(core_rings: &[&Ring], all: &[(PartKind, &Vec<Ring>)]) -> Vec<Vec<Option<usize>>> {
@@ -425,7 +468,9 @@ impl Layout {
             // larger hole): it grows from the whole core ring in to its hole, or sinks
             // from its hole out to the ring, opened along the shortest slit between them.
             // (As an island its hole would be filled at the end where it is whole.)
-            let (part, run) = slit_part(ring, &shape[1], &shape[2..], kind);
+            // Its other holes are holes as its first is: walked in the first's sense.
+            let sense = -signed_area(&shape[1]);
+            let (part, run) = slit_part(ring, &shape[1], &shape[2..], sense, kind);
             self.push_whole(part, run);
         } else if outer_is_ring {
             // A part that fills a hole of the core: its outline is this whole ring.
@@ -457,7 +502,7 @@ impl Layout {
                     };
                     (Part { kind, c_out, c_in }, run)
                 }
-                None => slit_part(ring, &shape[0], &others, kind),
+                None => slit_part(ring, &shape[0], &others, signed_area(&shape[0]), kind),
             };
             self.push_whole(part, run);
         }
@@ -512,7 +557,7 @@ impl Layout {
 /// slit's foot back to it, C_out runs out along the slit, round the outer outline and back down
 /// the slit. v_I0 and v_I1 are the same point, the slit's foot, at the two ends of the cut.
 pub(crate) fn nested_layout(core: &Ring, outer: &Ring, kind: PartKind) -> Layout {
-    let (part, run) = slit_part(core, outer, &[], kind);
+    let (part, run) = slit_part(core, outer, &[], 0.0, kind);
     Layout {
         rings: vec![Outline::Core(vec![run])],
         parts: vec![part],
@@ -597,82 +642,4 @@ fn outer_chain(
         }
     }
     Err(bad())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::overlap::overlap;
-
-    use crate::geometry::rectangle as rect;
-
-    #[test]
-    fn two_rectangles_give_one_part_each_way() {
-        let o = overlap(&rect(0.0, 0.0, 4.0, 4.0), &rect(2.0, 1.0, 7.0, 3.0));
-        let l = layout(&o).unwrap();
-        assert_eq!(l.parts.len(), 2);
-        assert!(matches!(&l.rings[0], Outline::Core(runs) if runs.len() == 2));
-        for p in &l.parts {
-            assert_eq!(p.c_in[0], p.c_out[0]);
-            assert_eq!(p.c_in.last(), p.c_out.last());
-        }
-        let grown = l.parts.iter().find(|p| p.kind == PartKind::Grown).unwrap();
-        // The grown bar's C_out goes round its far end: (4,1) (7,1) (7,3) (4,3) in some direction.
-        assert_eq!(grown.c_out.len(), 4);
-        assert_eq!(grown.c_in.len(), 2);
-    }
-
-    /// A half annulus between radius 10 and 12 whose two arcs are core (C1 and C2) and whose
-    /// two ends are outside: a band between two stretches, as a crack between two pieces of
-    /// core is.
-    fn band() -> (Ring, HashSet<(Key, Key)>) {
-        let k = 40;
-        let arc = |r: f64, rev: bool| -> Vec<Point> {
-            (0..=k)
-                .map(|i| {
-                    let i = if rev { k - i } else { i };
-                    let a = std::f64::consts::PI * i as f64 / k as f64;
-                    Point::new(r * a.cos(), r * a.sin())
-                })
-                .collect()
-        };
-        let (inner, outer) = (arc(10.0, false), arc(12.0, true));
-        let mut core = HashSet::default();
-        for c in [&inner, &outer] {
-            for w in c.windows(2) {
-                core.insert(edge_key(w[0], w[1]));
-            }
-        }
-        let mut ring = inner;
-        ring.extend(outer);
-        (ring, core)
-    }
-
-    #[test]
-    fn a_band_between_two_stretches_is_cut_down_its_middle() {
-        let (ring, core) = band();
-        assert_eq!(outside_stretches(&ring, &core).len(), 2);
-        let pieces = cut_apart(&ring, &core, &HashSet::default());
-        assert_eq!(pieces.len(), 2, "{pieces:?}");
-        let total: f64 = pieces.iter().map(|p| signed_area(p)).sum();
-        assert!((total / signed_area(&ring) - 1.0).abs() < 1e-9);
-        for p in &pieces {
-            assert_eq!(outside_stretches(p, &core).len(), 1);
-            assert!(signed_area(p) / signed_area(&ring) > 0.3);
-            // The cut runs midway between the arcs (the shortest path from end to end
-            // would hug the inner arc and leave a sliver attached to both).
-            for q in p
-                .iter()
-                .filter(|q| (q.to_vec2().hypot() - 11.0).abs() < 0.9)
-            {
-                assert!((q.to_vec2().hypot() - 11.0).abs() < 0.2, "cut point {q:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn disjoint_shapes_are_reported() {
-        let o = overlap(&rect(0.0, 0.0, 1.0, 1.0), &rect(5.0, 5.0, 6.0, 6.0));
-        assert!(matches!(layout(&o), Err(Error::NoCrossing { .. })));
-    }
 }

@@ -4,11 +4,13 @@
 use super::*;
 
 /// A part around a whole core ring (the ring is one of its holes), cut open along the shortest
-/// slit from the core ring to the part's outer outline; its other holes are joined to C_out.
+/// slit from the core ring to the part's outer outline; its other holes are joined to C_out,
+/// each walked against the sense `holes_against` (see [`splice_holes`]).
 pub(super) fn slit_part(
     core: &Ring,
     outer: &Ring,
     other_holes: &[Ring],
+    holes_against: f64,
     kind: PartKind,
 ) -> (Part, Run) {
     let (mut best, mut ia, mut ib) = (f64::INFINITY, 0, 0);
@@ -28,7 +30,7 @@ pub(super) fn slit_part(
     c_out.extend((0..=m).map(|k| outer[(ib + k) % m]));
     c_out.push(core[ia]);
     if !other_holes.is_empty() {
-        c_out = splice_holes(c_out, other_holes, signed_area(outer));
+        c_out = splice_holes(c_out, other_holes, holes_against);
     }
     let run = Run {
         border: Border::Part(0),

@@ -102,15 +102,31 @@ impl Boxes {
 impl Triangulation {
     /// Triangulates a simple ring; `None` when the triangulation does not cover the polygon.
     pub(crate) fn new(ring: &[Point]) -> Option<Triangulation> {
+        Self::new_within(ring, 1e-6)
+    }
+
+    /// [`Self::new`], accepting triangles whose areas add up to the ring's within `rel` of
+    /// it (earcut can leave a sliver over a slit that a ring runs both ways).
+    pub(crate) fn new_within(ring: &[Point], rel: f64) -> Option<Triangulation> {
         if ring.len() < 3 {
             return None;
         }
         let mut idx: Vec<u32> = Vec::new();
         earcut::Earcut::new().earcut(ring.iter().map(|p| [p.x, p.y]), &[] as &[u32], &mut idx);
-        let mut tris: Vec<[usize; 3]> = idx
+        let tris: Vec<[usize; 3]> = idx
             .chunks_exact(3)
             .map(|c| [c[0] as usize, c[1] as usize, c[2] as usize])
             .collect();
+        Self::from_triangles(ring, tris, rel)
+    }
+
+    /// The triangulation of `ring` from its triangles (ring indices, either orientation);
+    /// `None` unless their areas add up to the ring's within `rel` of it.
+    fn from_triangles(
+        ring: &[Point],
+        mut tris: Vec<[usize; 3]>,
+        rel: f64,
+    ) -> Option<Triangulation> {
         let mut area = 0.0;
         for t in tris.iter_mut() {
             let a = cross(ring[t[0]], ring[t[1]], ring[t[2]]);
@@ -120,7 +136,7 @@ impl Triangulation {
             area += a.abs() * 0.5;
         }
         let want = signed_area(ring).abs();
-        if tris.is_empty() || (area - want).abs() > 1e-6 * want.max(1e-12) {
+        if tris.is_empty() || (area - want).abs() > rel * want.max(1e-12) {
             return None;
         }
         let mut edges =

@@ -1,0 +1,131 @@
+//! Tests of the layout: parts, runs, and cutting parts apart.
+
+use super::*;
+use crate::overlap::overlap;
+
+use crate::geometry::rectangle as rect;
+
+#[test]
+fn two_rectangles_give_one_part_each_way() {
+    let o = overlap(&rect(0.0, 0.0, 4.0, 4.0), &rect(2.0, 1.0, 7.0, 3.0));
+    let l = layout(&o).unwrap();
+    assert_eq!(l.parts.len(), 2);
+    assert!(matches!(&l.rings[0], Outline::Core(runs) if runs.len() == 2));
+    for p in &l.parts {
+        assert_eq!(p.c_in[0], p.c_out[0]);
+        assert_eq!(p.c_in.last(), p.c_out.last());
+    }
+    let grown = l.parts.iter().find(|p| p.kind == PartKind::Grown).unwrap();
+    // The grown bar's C_out goes round its far end: (4,1) (7,1) (7,3) (4,3) in some direction.
+    assert_eq!(grown.c_out.len(), 4);
+    assert_eq!(grown.c_in.len(), 2);
+}
+
+/// A half annulus between radius 10 and 12 whose two arcs are core (C1 and C2) and whose
+/// two ends are outside: a band between two stretches, as a crack between two pieces of
+/// core is.
+fn band() -> (Ring, HashSet<(Key, Key)>) {
+    let k = 40;
+    let arc = |r: f64, rev: bool| -> Vec<Point> {
+        (0..=k)
+            .map(|i| {
+                let i = if rev { k - i } else { i };
+                let a = std::f64::consts::PI * i as f64 / k as f64;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    };
+    let (inner, outer) = (arc(10.0, false), arc(12.0, true));
+    let mut core = HashSet::default();
+    for c in [&inner, &outer] {
+        for w in c.windows(2) {
+            core.insert(edge_key(w[0], w[1]));
+        }
+    }
+    let mut ring = inner;
+    ring.extend(outer);
+    (ring, core)
+}
+
+#[test]
+fn a_band_between_two_stretches_is_cut_down_its_middle() {
+    let (ring, core) = band();
+    assert_eq!(outside_stretches(&ring, &core).len(), 2);
+    let pieces = cut_apart(&ring, &core, &HashSet::default());
+    assert_eq!(pieces.len(), 2, "{pieces:?}");
+    let total: f64 = pieces.iter().map(|p| signed_area(p)).sum();
+    assert!((total / signed_area(&ring) - 1.0).abs() < 1e-9);
+    for p in &pieces {
+        assert_eq!(outside_stretches(p, &core).len(), 1);
+        assert!(signed_area(p) / signed_area(&ring) > 0.3);
+        // The cut runs midway between the arcs (the shortest path from end to end
+        // would hug the inner arc and leave a sliver attached to both).
+        for q in p
+            .iter()
+            .filter(|q| (q.to_vec2().hypot() - 11.0).abs() < 0.9)
+        {
+            assert!((q.to_vec2().hypot() - 11.0).abs() < 0.2, "cut point {q:?}");
+        }
+    }
+}
+
+#[test]
+fn a_part_between_three_stretches_is_cut_where_each_is_nearest() {
+    // A bar 30 × 2 with three stretches of core along its top (x in 0-8, 11-19, 22-30):
+    // the region nearest the middle one is bounded by two midlines, both cut at once.
+    let mut ring: Ring = (0..=30).map(|x| Point::new(x as f64, 0.0)).collect();
+    ring.extend((0..=30).rev().map(|x| Point::new(x as f64, 2.0)));
+    let n = ring.len();
+    let on_top = |x: f64| {
+        [(0.0, 8.0), (11.0, 19.0), (22.0, 30.0)]
+            .iter()
+            .any(|&(lo, hi)| (lo..=hi).contains(&x))
+    };
+    let core: HashSet<(Key, Key)> = (0..n)
+        .map(|i| (ring[i], ring[(i + 1) % n]))
+        .filter(|(a, b)| a.y == 2.0 && b.y == 2.0 && on_top(a.x) && on_top(b.x))
+        .map(|(a, b)| edge_key(a, b))
+        .collect();
+    let outs = outside_stretches(&ring, &core);
+    assert_eq!(outs.len(), 3);
+    let on_core = |i: usize| core.contains(&edge_key(ring[i], ring[(i + 1) % n]));
+    // With an end stretch first one midline bounds it (two pieces); with the middle one
+    // first, two (three pieces).
+    let counts: Vec<usize> = (0..3)
+        .map(|k| {
+            let rotated: Vec<(usize, usize)> = (0..3).map(|j| outs[(k + j) % 3]).collect();
+            voronoi_pieces(&ring, &rotated, &on_core).map_or(0, |p| p.len())
+        })
+        .collect();
+    let mut sorted = counts.clone();
+    sorted.sort();
+    assert_eq!(sorted, [2, 2, 3], "{counts:?}");
+    let k = counts.iter().position(|&c| c == 3).unwrap();
+    let rotated: Vec<(usize, usize)> = (0..3).map(|j| outs[(k + j) % 3]).collect();
+    let pieces = voronoi_pieces(&ring, &rotated, &on_core).expect("a partition");
+    let total: f64 = pieces.iter().map(|p| signed_area(p)).sum();
+    assert!((total / signed_area(&ring) - 1.0).abs() < 1e-9);
+    for p in &pieces {
+        assert_eq!(outside_stretches(p, &core).len(), 1, "{p:?}");
+    }
+    // The cuts run across the bar midway between the stretches' ends.
+    let cut_x: Vec<f64> = pieces
+        .iter()
+        .flatten()
+        .filter(|q| q.y > 0.1 && q.y < 1.9)
+        .map(|q| q.x)
+        .collect();
+    assert!(!cut_x.is_empty());
+    for x in cut_x {
+        assert!(
+            (x - 9.5).abs() < 1.0 || (x - 20.5).abs() < 1.0,
+            "cut at x = {x}"
+        );
+    }
+}
+
+#[test]
+fn disjoint_shapes_are_reported() {
+    let o = overlap(&rect(0.0, 0.0, 1.0, 1.0), &rect(5.0, 5.0, 6.0, 6.0));
+    assert!(matches!(layout(&o), Err(Error::NoCrossing { .. })));
+}
