@@ -237,3 +237,16 @@ fn parts_no_single_cut_takes_apart_still_morph() {
     assert_eq!(m.proper_crossing_frames, 0);
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }
+
+#[test]
+fn a_step_back_between_the_scored_instants_loses_the_choice() {
+    // Remix's folder-close into mail-forbid: auto took boundary paths for one part on a
+    // score of 0.0017, and its growth stepped back by 3.9 % of the union between the fifty
+    // instants it was scored at. The winner's enclosed area is now looked at 400 times.
+    let m = played_icons(
+        "remixicon/folder-close-fill.svg",
+        "remixicon/mail-forbid-fill.svg",
+    );
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+}

@@ -7,8 +7,10 @@
 //! is sampled at ten instants and where Perimeter's front passes v_I, and each crossing counts
 //! one, while the largest share of the part's area that the outline leaves (a bite into the
 //! core or a bulge out of A ∪ B) and the largest step backwards of its growth, measured at
-//! forty more instants between the ten as well, count ten times their size. Ties go to the earlier candidate in that
-//! order, so the choice is deterministic.
+//! forty more instants between the ten as well, count ten times their size. Ties go to the
+//! earlier candidate in that order, so the choice is deterministic. The winner's growth is
+//! then looked at 400 times, on the area its outline encloses alone; where it steps back
+//! between the instants scored, every candidate is built and charged its own step back.
 
 use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
@@ -71,16 +73,17 @@ pub(crate) fn build(
         ],
     };
     let instants = score_instants(&mm.levels);
-    let mut best: Option<(f64, PartPaths)> = None;
-    let mut scores = Vec::new();
-    let mut untried = 0;
     let scored =
         method == Method::Auto || (method == Method::Perimeter && shape == PathShape::Auto);
+    // Every candidate built, with its score, in order; those left unbuilt by a perfect score.
+    let mut built: Vec<(f64, PartPaths)> = Vec::new();
+    let mut unbuilt = Vec::new();
+    let mut best_score = f64::INFINITY;
     for make in candidates {
         // Scores are never negative and a later candidate must win by more than `TIE`: once
         // one scores within `TIE` of 0, the rest cannot change the choice.
-        if scored && best.as_ref().is_some_and(|(b, _)| *b <= TIE) {
-            untried += 1;
+        if scored && best_score <= TIE {
+            unbuilt.push(make);
             continue;
         }
         // (Taut paths over their budget are no candidate, nor paths whose ends do not trace
@@ -89,22 +92,36 @@ pub(crate) fn build(
             continue;
         };
         let s = if scored {
-            score_at(
-                &p,
-                part,
-                best.as_ref().map_or(f64::INFINITY, |b| b.0),
-                &instants,
-            )
+            score_at(&p, part, best_score, &instants)
         } else {
             f64::NAN
         };
-        scores.push((p.used, s));
-        if best.as_ref().is_none_or(|(b, _)| s < *b - TIE) {
-            best = Some((s, p));
+        if s < best_score - TIE || built.is_empty() {
+            best_score = best_score.min(s);
+        }
+        built.push((s, p));
+    }
+    let mut untried = unbuilt.len();
+    // A step back of the winner's growth between the instants scored (a front that doubles
+    // back for a few thousandths of the morph) is looked for at many more instants, on the
+    // area its outline encloses alone; where there is one, every candidate is built and
+    // charged its own, ten times its size, as the scored step back is.
+    let winner = pick(&built);
+    if scored && winner.is_some_and(|w| fine_step_back(&built[w].1, part) > FINE_STEP_BACK) {
+        for make in unbuilt {
+            if let Some(p) = make().filter(|p| ends_trace_the_part(p, part, area)) {
+                built.push((f64::INFINITY, p));
+            }
+        }
+        untried = 0;
+        // Scores cut short at the bound of their time are lower bounds: scored in full here.
+        for (s, p) in built.iter_mut() {
+            *s = score_at(p, part, f64::INFINITY, &instants) + 10.0 * fine_step_back(p, part);
         }
     }
-    let paths = match best {
-        Some((_, p)) => p,
+    let scores: Vec<(Used, f64)> = built.iter().map(|(s, p)| (p.used, *s)).collect();
+    let paths = match pick(&built) {
+        Some(i) => built.swap_remove(i).1,
         // Boundary paths run along the part's own outline: their ends are exact.
         None => perimeter::boundary_paths(part, mm),
     };
@@ -116,6 +133,56 @@ pub(crate) fn build(
         depth,
     };
     (paths, choice)
+}
+
+/// The candidate with the lowest score (an earlier one keeps a tie within [`TIE`]; unscored
+/// candidates, NaN, go to the first).
+fn pick(built: &[(f64, PartPaths)]) -> Option<usize> {
+    let mut best: Option<(f64, usize)> = None;
+    for (i, (s, _)) in built.iter().enumerate() {
+        if best.is_none_or(|(b, _)| *s < b - TIE) {
+            best = Some((*s, i));
+        }
+    }
+    best.map(|(_, i)| i)
+}
+
+/// Instants of the part's progress at which [`fine_step_back`] measures the enclosed area.
+const FINE_INSTANTS: usize = 400;
+
+/// A step back (as a share of the part's area) above which the winner is looked at again.
+const FINE_STEP_BACK: f64 = 1e-3;
+
+/// The largest step back of the area enclosed by the part's moving stretch and C_in (as a share
+/// of the part's area), at [`FINE_INSTANTS`] instants of its progress: the part still there
+/// should only shrink as it sinks (and only grow as it grows).
+fn fine_step_back(paths: &PartPaths, part: &Part) -> f64 {
+    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
+        .iter()
+        .rev()
+        .copied()
+        .collect();
+    let enclosed = |u: f64| {
+        let t = match paths.kind {
+            PartKind::Absorbed => u,
+            PartKind::Grown => 1.0 - u,
+        };
+        let mut ring = paths.section_at(t);
+        ring.extend(&back);
+        signed_area(&ring)
+    };
+    let full = enclosed(0.0);
+    if full == 0.0 {
+        return 0.0;
+    }
+    let mut worst = 0.0f64;
+    let mut last = 1.0;
+    for k in 1..=FINE_INSTANTS {
+        let left = enclosed(k as f64 / FINE_INSTANTS as f64) / full;
+        worst = worst.max(left - last);
+        last = left;
+    }
+    worst
 }
 
 /// The matching's triangulation where its ring is the part's own (no extra starts).
