@@ -250,3 +250,15 @@ fn a_step_back_between_the_scored_instants_loses_the_choice() {
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
+
+#[test]
+fn a_slit_from_a_point_the_outline_passes_twice_leaves_from_the_right_pass() {
+    // Heroicons' eye-slash into Remix's shadow: the shadow minus the eye has holes whose
+    // shortest slits start where earlier slits meet the outline. One left from the wrong pass
+    // through that point, the ring crossed itself there, no cut could be triangulated, and
+    // the part kept one of its seven runs (170 crossing instants, core 0.846, fold 8.9 %).
+    let m = played_icons("heroicons/eye-slash.svg", "remixicon/shadow-fill.svg");
+    assert_eq!(m.proper_crossing_frames, 0);
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+}

@@ -83,6 +83,12 @@ pub(super) fn slit_open(
             if let Some((e, jj, f)) = slit_to_edge(&ring, &h, rest, core_edges) {
                 ring.insert(e + 1, f);
                 (i, j) = (e + 1, jj);
+            } else if let Some(pass) =
+                (0..ring.len()).find(|&v| key(ring[v]) == at && in_corner(&ring, v, h[j]))
+            {
+                // The slit leaves from the pass of the ring through that point whose corner
+                // it runs into (from another, the ring would cross itself there).
+                i = pass;
             }
         }
         let mut out = ring[..=i].to_vec();
@@ -91,6 +97,23 @@ pub(super) fn slit_open(
         ring = out;
     }
     Some(ring)
+}
+
+/// Whether the point `u` lies, seen from vertex `i` of `ring`, inside the ring's corner there:
+/// between its edges out and in, on the side the ring encloses.
+fn in_corner(ring: &Ring, i: usize, u: Point) -> bool {
+    use std::f64::consts::TAU;
+    let n = ring.len();
+    let p = ring[i];
+    let sense = signed_area(ring).signum();
+    // Angles turned from the outgoing edge, in the ring's sense.
+    let angle = |q: Point| {
+        let d = q - p;
+        (sense * d.y).atan2(d.x)
+    };
+    let turned = |q: Point| (angle(q) - angle(ring[(i + 1) % n])).rem_euclid(TAU);
+    let t = turned(u);
+    t > 0.0 && t < turned(ring[(i + n - 1) % n])
 }
 
 /// For each vertex of `r`, whether it is off the core on both its edges: a slit from it leaves
