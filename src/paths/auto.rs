@@ -47,31 +47,7 @@ pub(crate) fn build(
 ) -> (PartPaths, Choice) {
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
-    let candidates: Vec<Box<dyn Fn() -> Option<PartPaths> + '_>> = match method {
-        Method::Perimeter => match shape {
-            PathShape::Auto => vec![
-                Box::new(|| perimeter::taut_paths(part, mm)),
-                Box::new(|| Some(perimeter::boundary_paths(part, mm))),
-            ],
-            PathShape::Taut => vec![Box::new(|| {
-                perimeter::taut_paths(part, mm)
-                    .or_else(|| Some(perimeter::boundary_paths(part, mm)))
-            })],
-            PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, mm)))],
-        },
-        Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, mm)))],
-        Method::Depth => vec![Box::new(|| depth::depth(part, same_ring(mm, part)))],
-        Method::Projection => vec![Box::new(|| {
-            Some(projection(part, projection::side_test(part)))
-        })],
-        Method::Auto => vec![
-            Box::new(|| depth::depth(part, same_ring(mm, part))),
-            Box::new(|| perimeter::taut_paths(part, mm)),
-            Box::new(|| Some(perimeter::boundary_paths(part, mm))),
-            Box::new(|| Some(projection(part, projection::side_test(part)))),
-            Box::new(|| Some(midpoint::midpoint_on(part, mm))),
-        ],
-    };
+    let candidates = candidates(part, mm, method, shape);
     let instants = score_instants(&mm.levels);
     let scored =
         method == Method::Auto || (method == Method::Perimeter && shape == PathShape::Auto);
@@ -133,6 +109,43 @@ pub(crate) fn build(
         depth,
     };
     (paths, choice)
+}
+
+/// A candidate's paths, built on demand (`None` where it has none for the part).
+type Candidate<'a> = Box<dyn Fn() -> Option<PartPaths> + 'a>;
+
+/// The candidates `method` (Perimeter paths by `shape`) tries for a part, in order.
+fn candidates<'a>(
+    part: &'a Part,
+    mm: &'a Matching,
+    method: Method,
+    shape: PathShape,
+) -> Vec<Candidate<'a>> {
+    match method {
+        Method::Perimeter => match shape {
+            PathShape::Auto => vec![
+                Box::new(|| perimeter::taut_paths(part, mm)),
+                Box::new(|| Some(perimeter::boundary_paths(part, mm))),
+            ],
+            PathShape::Taut => vec![Box::new(|| {
+                perimeter::taut_paths(part, mm)
+                    .or_else(|| Some(perimeter::boundary_paths(part, mm)))
+            })],
+            PathShape::Boundary => vec![Box::new(|| Some(perimeter::boundary_paths(part, mm)))],
+        },
+        Method::Midpoint => vec![Box::new(|| Some(midpoint::midpoint_on(part, mm)))],
+        Method::Depth => vec![Box::new(|| depth::depth(part, same_ring(mm, part)))],
+        Method::Projection => vec![Box::new(|| {
+            Some(projection(part, projection::side_test(part)))
+        })],
+        Method::Auto => vec![
+            Box::new(|| depth::depth(part, same_ring(mm, part))),
+            Box::new(|| perimeter::taut_paths(part, mm)),
+            Box::new(|| Some(perimeter::boundary_paths(part, mm))),
+            Box::new(|| Some(projection(part, projection::side_test(part)))),
+            Box::new(|| Some(midpoint::midpoint_on(part, mm))),
+        ],
+    }
 }
 
 /// The candidate with the lowest score (an earlier one keeps a tie within [`TIE`]; unscored
