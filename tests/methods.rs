@@ -144,18 +144,7 @@ fn a_hole_shrinks_onto_a_smaller_hole_inside_it() {
         <path fill-rule="evenodd" d="M2 2h18v18h-18z M7 7h8v8h-8z"/></svg>"#;
     let b = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
         <path fill-rule="evenodd" d="M4 3h18v18h-18z M11 12.5a1.5 1.5 0 1 0 0 .01z"/></svg>"#;
-    let morphed = svgmorph::Scene::from_svg(a, b)
-        .and_then(|s| s.morph(&Options::default().with_motion(svgmorph::Motion::Off)))
-        .expect("morphs");
-    let m = &morphed.layers[0].0;
-    let s = summarize(m, &frames_at(m, &[0.0, 0.25, 0.5, 0.75, 1.0]));
-    assert!(s.constant_structure);
-    assert!(
-        s.start_error < 0.002 && s.end_error < 0.002,
-        "ends off by {} and {}",
-        s.start_error,
-        s.end_error
-    );
+    grows_exactly(a, b);
 }
 
 #[test]
@@ -167,6 +156,12 @@ fn a_part_filling_a_hole_of_the_core_keeps_all_its_holes() {
         <path fill-rule="evenodd" d="M2 2h20v20h-20z M7 10h3v4h-3z M14 10h3v4h-3z"/></svg>"#;
     let b = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24">
         <path fill-rule="evenodd" d="M2 2h20v20h-20z M5 5h14v14h-14z"/></svg>"#;
+    grows_exactly(a, b);
+}
+
+/// Morphs the documents `a` into `b` (growth only, no motion) and checks one command
+/// structure throughout and both ends within 0.2 % of the inputs.
+fn grows_exactly(a: &str, b: &str) {
     let morphed = svgmorph::Scene::from_svg(a, b)
         .and_then(|s| s.morph(&Options::default().with_motion(svgmorph::Motion::Off)))
         .expect("morphs");

@@ -181,15 +181,20 @@ pub(super) fn cut_further(
 /// Whether `one` and `other` are a true cut of `whole`: two simple rings, each with area of
 /// its own in the same sense, whose areas add up to the whole.
 pub(super) fn is_cut(one: &Ring, other: &Ring, whole: &Ring) -> bool {
+    is_partition(&[one.clone(), other.clone()], whole)
+}
+
+/// Whether `pieces` are a true partition of `whole`: simple rings, each with area of its own in
+/// the same sense, whose areas add up to the whole and which cross none of the others.
+fn is_partition(pieces: &[Ring], whole: &Ring) -> bool {
     use crate::geometry::polygon::crossings_up_to;
     let w = signed_area(whole);
-    let (a, b) = (signed_area(one) / w, signed_area(other) / w);
-    one.len() >= 3
-        && other.len() >= 3
-        && a > 1e-6
-        && b > 1e-6
-        && (a + b - 1.0).abs() < 1e-6
-        && crossings_up_to(&[one.clone(), other.clone()], 1) == 0
+    let total: f64 = pieces.iter().map(|r| signed_area(r) / w).sum();
+    pieces
+        .iter()
+        .all(|r| r.len() >= 3 && signed_area(r) / w > 1e-6)
+        && (total - 1.0).abs() < 1e-6
+        && crossings_up_to(pieces, 1) == 0
 }
 
 /// The two sides of a ring cut along the shortest path inside it between its vertices `x`
@@ -250,15 +255,25 @@ pub(super) fn midline_split(
     on_core: &dyn Fn(usize) -> bool,
     accept: &dyn Fn(&(Ring, Ring)) -> bool,
 ) -> Option<(Ring, Ring)> {
+    let (first, rest) = first_and_rest(ring, outs, on_core);
+    zero_cut(ring, &first, &rest, outs[0].0, None, on_core, accept)
+}
+
+/// The ring's vertices on the core, split into those of its first core stretch (from the end of
+/// the last outside stretch of `outs` to the start of the first) and the rest.
+fn first_and_rest(
+    ring: &Ring,
+    outs: &[(usize, usize)],
+    on_core: &dyn Fn(usize) -> bool,
+) -> (Vec<usize>, Vec<usize>) {
     let n = ring.len();
     let (s0, _) = outs[0];
     let (_, el) = outs[outs.len() - 1];
     let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
     let touches = |v: usize| on_core(v) || on_core((v + n - 1) % n);
-    let (first, rest): (Vec<usize>, Vec<usize>) = (0..n)
+    (0..n)
         .filter(|&v| touches(v))
-        .partition(|&v| within(v, el, s0));
-    zero_cut(ring, &first, &rest, s0, None, on_core, accept)
+        .partition(|&v| within(v, el, s0))
 }
 
 /// Cuts a part whose one stretch of core passes `q`, a point where the core touches itself,
@@ -376,14 +391,7 @@ pub(super) fn voronoi_pieces(
     outs: &[(usize, usize)],
     on_core: &dyn Fn(usize) -> bool,
 ) -> Option<Vec<Ring>> {
-    let n = ring.len();
-    let (s0, _) = outs[0];
-    let (_, el) = outs[outs.len() - 1];
-    let within = |v: usize, s: usize, e: usize| (v + n - s) % n <= (e + n - s) % n;
-    let touches = |v: usize| on_core(v) || on_core((v + n - 1) % n);
-    let (first, rest): (Vec<usize>, Vec<usize>) = (0..n)
-        .filter(|&v| touches(v))
-        .partition(|&v| within(v, el, s0));
+    let (first, rest) = first_and_rest(ring, outs, on_core);
     if first.is_empty() || rest.is_empty() {
         return None;
     }
@@ -418,13 +426,7 @@ pub(super) fn voronoi_pieces(
     }
     let faces = faces_of(ring, &chords);
     let parts: Vec<Ring> = faces.into_iter().filter(|r| r.len() >= 3).collect();
-    let w = signed_area(ring);
-    let total: f64 = parts.iter().map(|r| signed_area(r) / w).sum();
-    let ok = parts.len() == chords.len() + 1
-        && parts.iter().all(|r| signed_area(r) / w > 1e-6)
-        && (total - 1.0).abs() < 1e-6
-        && crate::geometry::polygon::crossings_up_to(&parts, 1) == 0;
-    ok.then_some(parts)
+    (parts.len() == chords.len() + 1 && is_partition(&parts, ring)).then_some(parts)
 }
 
 /// A line across a ring from a point on one of its edges to a point on another: (ring edge,
