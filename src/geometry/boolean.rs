@@ -75,6 +75,25 @@ pub(crate) fn boolean_areas<const N: usize>(
     rules.map(|rule| region_area(&region_from_xy(graph.extract_shapes(rule, &mut buffer))))
 }
 
+/// Areas where the winding number of `rings` (one set of rings, self-crossings and overlaps
+/// allowed) is positive and where it is negative, in [`super::polygon::signed_area`]'s sense
+/// of positive.
+pub(crate) fn winding_areas(rings: &[super::Ring]) -> (f64, f64) {
+    let region: Region = vec![rings.to_vec()];
+    let eps = DUPLICATE * bbox(rings.iter().flatten()).map_or(0.0, |r| r.width().hypot(r.height()));
+    let subject = without_duplicates(region_to_xy(&region), eps);
+    let mut ov = overlay_of(&subject, &Vec::new());
+    let mut area = |rule| {
+        ov.build_graph_view(rule).map_or(0.0, |graph| {
+            region_area(&region_from_xy(graph.extract_shapes(
+                OverlayRule::Subject,
+                &mut BooleanExtractionBuffer::default(),
+            )))
+        })
+    };
+    (area(FillRule::Positive), area(FillRule::Negative))
+}
+
 /// Area of the boolean combination of two regions.
 pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
     region_area(&boolean(a, b, rule))
@@ -83,6 +102,27 @@ pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn winding_areas_split_by_the_sign_of_the_winding() {
+        let sq = |x: f64, s: f64| -> super::super::Ring {
+            [(x, 0.0), (x + s, 0.0), (x + s, s), (x, s)]
+                .iter()
+                .map(|&(x, y)| kurbo::Point::new(x, y))
+                .collect()
+        };
+        let a = sq(0.0, 2.0);
+        assert!(super::super::polygon::signed_area(&a) > 0.0);
+        let (p, n) = winding_areas(std::slice::from_ref(&a));
+        assert!((p - 4.0).abs() < 1e-9 && n.abs() < 1e-9, "{p} {n}");
+        // Twice over one unit square counts once; a ring the other way round is negative.
+        let mut b = sq(1.0, 1.0);
+        let (p, _) = winding_areas(&[a.clone(), b.clone()]);
+        assert!((p - 4.0).abs() < 1e-9, "{p}");
+        b.reverse();
+        let (p, n) = winding_areas(&[sq(5.0, 1.0), b]);
+        assert!((p - 1.0).abs() < 1e-9 && (n - 1.0).abs() < 1e-9, "{p} {n}");
+    }
 
     #[test]
     fn points_within_a_hair_of_the_last_kept_are_left_out() {

@@ -9,7 +9,7 @@ pub mod played;
 
 pub use crate::geometry::crossing_depth;
 
-use crate::geometry::boolean::{boolean, boolean_area};
+use crate::geometry::boolean::{boolean, boolean_area, winding_areas};
 use crate::geometry::polygon::{bbox, crossing_pairs, region_area, ring_length, signed_area};
 use crate::geometry::{Region, Ring};
 use crate::Morph;
@@ -260,61 +260,21 @@ impl<'a> Reference<'a> {
     }
 }
 
-/// Rows the fold area is measured on.
-const FOLD_ROWS: usize = 1024;
-
 /// Area where the rings' winding number is neither 0 nor the sign of their total area (folds:
-/// a region covered twice, or covered the wrong way round), measured along 1,024
-/// horizontal lines across their box.
+/// a region covered twice, or covered the wrong way round), a region covered k times the
+/// fill's way counted k − 1 times. Exact, from the rings' signed area and the areas i_overlay
+/// fills with a positive and with a negative winding: a fold as thin as rounding makes it
+/// counts by its own area, whichever way it lies.
 pub fn fold_area(rings: &[Ring]) -> f64 {
     let total: f64 = rings.iter().map(|r| signed_area(r)).sum();
-    let sign = if total >= 0.0 { 1 } else { -1 };
-    let Some(bb) = bbox(rings.iter().flatten()) else {
-        return 0.0;
+    let (positive, negative) = winding_areas(rings);
+    let (along, against) = if total >= 0.0 {
+        (positive, negative)
+    } else {
+        (negative, positive)
     };
-    let h = bb.height() / FOLD_ROWS as f64;
-    if h.is_nan() || h <= 0.0 {
-        return 0.0;
-    }
-    // Every edge's crossings with the rows, filed by row: (x, winding step).
-    let mut rows: Vec<Vec<(f64, i32)>> = vec![Vec::new(); FOLD_ROWS];
-    for ring in rings {
-        let n = ring.len();
-        for i in 0..n {
-            let (a, b) = (ring[i], ring[(i + 1) % n]);
-            if a.y == b.y {
-                continue;
-            }
-            // Seen from the left, an edge going down raises the winding of a ring with positive area.
-            let (lo, hi, step) = if a.y < b.y { (a, b, -1) } else { (b, a, 1) };
-            // Rows whose centre y is in [lo.y, hi.y).
-            let first = ((lo.y - bb.y0) / h - 0.5).ceil().max(0.0) as usize;
-            let mut j = first;
-            while j < FOLD_ROWS {
-                let y = bb.y0 + (j as f64 + 0.5) * h;
-                if y >= hi.y {
-                    break;
-                }
-                let x = lo.x + (hi.x - lo.x) * (y - lo.y) / (hi.y - lo.y);
-                rows[j].push((x, step));
-                j += 1;
-            }
-        }
-    }
-    let mut area = 0.0;
-    for row in rows.iter_mut() {
-        row.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let mut w = 0;
-        for k in 0..row.len() {
-            w += row[k].1;
-            if w != 0 && w != sign {
-                if let Some(next) = row.get(k + 1) {
-                    area += (next.0 - row[k].0) * h;
-                }
-            }
-        }
-    }
-    area
+    // ∫ |w| over the fill's side is |total| + against; what the fill draws once is `along`.
+    (total.abs() + 2.0 * against - along).max(0.0)
 }
 
 /// Measures a morph at `frames` evenly spaced instants of morph time.
@@ -409,6 +369,28 @@ mod tests {
             Point::new(0.0, 2.0),
         ];
         assert!(fold_area(&[bow]) > 0.9);
+    }
+
+    #[test]
+    fn a_fold_thinner_than_rounding_counts_by_its_own_area() {
+        // Two bars 100 long overlapping by 0.0005 along their length (area 0.05): measured
+        // along 1,024 rows across their box (each about 0.002 high), lying it counted as 0
+        // or 0.2 by where a row's centre fell; standing it was exact.
+        let bar = |x0: f64, y0: f64, w: f64, h: f64| {
+            vec![
+                Point::new(x0, y0),
+                Point::new(x0 + w, y0),
+                Point::new(x0 + w, y0 + h),
+                Point::new(x0, y0 + h),
+            ]
+        };
+        for (lo, hi) in [(0.99975, 1.00025), (0.9995, 1.0), (1.0, 1.0005)] {
+            let (h0, h1) = (hi, 2.0 - lo);
+            let lying = fold_area(&[bar(0.0, 0.0, 100.0, h0), bar(0.0, lo, 100.0, h1)]);
+            assert!((lying - 0.05).abs() < 0.005, "{lying}");
+            let standing = fold_area(&[bar(0.0, 0.0, h0, 100.0), bar(lo, 0.0, h1, 100.0)]);
+            assert!((standing - 0.05).abs() < 0.005, "{standing}");
+        }
     }
 
     #[test]

@@ -100,8 +100,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         out += "</svg>";
         std::fs::write(&args[i + 2], out)?;
     }
-    // `--core`: the instants where the played frame covers less of the core than 0.995 or its
-    // perimeter excess is over 1.7.
+    // `--core`: the instants where the played frame covers less of the core than 0.995, its
+    // perimeter excess is over 1.7 or it folds over more than 1e-4 of A ∪ B.
     if args.iter().any(|a| a == "--core") {
         let reference = svgmorph::quality::Reference::new(&m);
         for x in track.instants(4) {
@@ -109,7 +109,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let end = svgmorph::quality::End::Between;
             let pf = reference.frame(t, &track.at(x), end);
             let played = pf.core_coverage;
-            if played < 0.995 || pf.perimeter_excess > 1.7 {
+            if played < 0.995 || pf.perimeter_excess > 1.7 || pf.fold > 1e-4 {
                 let mr = m.rings_at(t);
                 let pr = track.at(x);
                 let apart = mr
@@ -125,8 +125,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let mf = reference.frame(t, &mr, end);
                 let model = mf.core_coverage;
                 println!(
-                    "    perimeter excess played {:.3}, model {:.3}",
-                    pf.perimeter_excess, mf.perimeter_excess
+                    "    perimeter excess played {:.3}, model {:.3}; fold played {:.5}, model {:.5}",
+                    pf.perimeter_excess, mf.perimeter_excess, pf.fold, mf.fold
                 );
                 let (i, s) = track.interval(x);
                 println!(
