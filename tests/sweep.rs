@@ -262,3 +262,16 @@ fn a_slit_from_a_point_the_outline_passes_twice_leaves_from_the_right_pass() {
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
     assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
 }
+
+#[test]
+fn a_hole_is_joined_by_a_slit_that_leaves_it_away_from_the_core() {
+    // Remix's truck into Heroicons' chevron: the truck's cab, right of the chevron, has its
+    // window as a hole. The shortest slit ran from the window up to the body's corner, between
+    // the window and the chevron, so the cab above the window sank round the window's far
+    // side; its vertices bunched at the window's corner and one edge cut across the chevron's
+    // bend (core 0.966 as played around t = 0.52, a step back of 0.4 %).
+    let m = played_icons("remixicon/truck-fill.svg", "heroicons/chevron-right.svg");
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
+    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+}

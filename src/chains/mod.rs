@@ -196,7 +196,7 @@ fn nested_error() -> Error {
 fn spliced_ring(outer: &Ring, holes: &[Ring], sense: f64) -> Ring {
     let mut chain = outer.clone();
     chain.push(outer[0]);
-    let mut ring = splice_holes(chain, holes, sense);
+    let mut ring = splice_holes(chain, holes, sense, &[]);
     ring.pop();
     ring
 }
@@ -494,7 +494,7 @@ impl Layout {
                     let c_in: Vec<Point> = (0..=n).map(|k| ring[(v + k) % n]).collect();
                     let mut c_out = outer_chain(&shape[0], &c_in, core_edges)?;
                     if !others.is_empty() {
-                        c_out = splice_holes(c_out, &others, signed_area(&shape[0]));
+                        c_out = splice_holes(c_out, &others, signed_area(&shape[0]), &c_in);
                     }
                     let run = Run {
                         border: Border::Part(0),
@@ -536,7 +536,7 @@ impl Layout {
                     // A hole of the part is C_out too: joined to it by a slit.
                     let sense = signed_area(&c_out)
                         + signed_area(&r.chain.iter().rev().copied().collect::<Vec<_>>());
-                    c_out = splice_holes(c_out, &shape[1..], sense);
+                    c_out = splice_holes(c_out, &shape[1..], sense, &r.chain);
                 }
                 self.parts.push(Part {
                     kind,

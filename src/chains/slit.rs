@@ -30,7 +30,7 @@ pub(super) fn slit_part(
     c_out.extend((0..=m).map(|k| outer[(ib + k) % m]));
     c_out.push(core[ia]);
     if !other_holes.is_empty() {
-        c_out = splice_holes(c_out, other_holes, holes_against);
+        c_out = splice_holes(c_out, other_holes, holes_against, &c_in);
     }
     let run = Run {
         border: Border::Part(0),
@@ -264,11 +264,33 @@ pub(super) fn core_ring_edges(ring: &Ring) -> rustc_hash::FxHashSet<(Key, Key)> 
     edge_keys(ring).collect()
 }
 
+/// How much a slit that leaves its hole across the way away from the core costs, per unit of
+/// (1 − cos) of the angle between the two: a slit square to it counts three times its length,
+/// one towards the core five times.
+const SLIT_TURN: f64 = 2.0;
+
+/// Slits [`splice_holes`] tries, cheapest first, for one that crosses no edge.
+const SPLICE_TRIES: usize = 64;
+
 /// Joins holes to an open chain by slits: each hole, walked against the sense `sense` of the
-/// outline it lies in (the sign of that outline's area), is spliced in at the interior chain
-/// vertex nearest to it, out along the slit, round the hole and back. The chain's ends stay.
-pub(super) fn splice_holes(mut chain: Vec<Point>, holes: &[Ring], sense: f64) -> Vec<Point> {
-    for hole in holes {
+/// outline it lies in (the sign of that outline's area), is spliced in at an interior chain
+/// vertex, out along the slit, round the hole and back. The chain's ends stay.
+///
+/// The slit is the cheapest clear one from a vertex of the hole to a vertex of the chain, or
+/// straight away from `core` (from the nearest point of the polyline `core`, the part's C_in)
+/// to the first edge of the chain it meets: its length, times 1 + [`SLIT_TURN`] (1 − cos) of
+/// its angle to the way away from the core at the hole. A vertex cannot
+/// cross a slit on its way to C_in, so one between the hole and the core (the shortest,
+/// often) sends the part beyond it round the hole; one leaving the hole away from the core
+/// lies along the way the part sinks. Without a core, or where no slit of the cheapest few is
+/// clear, the shortest.
+pub(super) fn splice_holes(
+    mut chain: Vec<Point>,
+    holes: &[Ring],
+    sense: f64,
+    core: &[Point],
+) -> Vec<Point> {
+    for (k, hole) in holes.iter().enumerate() {
         if chain.len() < 3 || hole.len() < 3 {
             continue;
         }
@@ -276,19 +298,106 @@ pub(super) fn splice_holes(mut chain: Vec<Point>, holes: &[Ring], sense: f64) ->
         if signed_area(&h) * sense > 0.0 {
             h.reverse();
         }
-        let (mut best, mut ci, mut hj) = (f64::INFINITY, 1, 0);
+        let away: Vec<Option<Point>> = h.iter().map(|&q| away_from(core, q)).collect();
+        // Slits to the chain's vertices, and from every hole vertex straight away from the
+        // core to the first chain edge it meets (at a new vertex there): (cost, length,
+        // chain vertex or edge, hole vertex, the point on the edge).
+        let mut pairs: Vec<(f64, f64, usize, usize, Option<Point>)> = Vec::new();
         for (i, p) in chain.iter().enumerate().take(chain.len() - 1).skip(1) {
             for (j, q) in h.iter().enumerate() {
-                let d = p.distance_squared(*q);
-                if d < best {
-                    (best, ci, hj) = (d, i, j);
-                }
+                let d = p.distance(*q);
+                let turn = match away[j] {
+                    Some(u) if d > 0.0 => 1.0 - (*p - *q).dot(u.to_vec2()) / d,
+                    _ => 0.0,
+                };
+                pairs.push((d * (1.0 + SLIT_TURN * turn), d, i, j, None));
             }
         }
+        for (j, q) in h.iter().enumerate() {
+            if let Some((e, f)) = away[j].and_then(|u| ray_hit(&chain, *q, u)) {
+                let d = f.distance(*q);
+                pairs.push((d, d, e, j, Some(f)));
+            }
+        }
+        let Some(&(_, _, i0, j0, _)) = pairs
+            .iter()
+            .filter(|c| c.4.is_none())
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            continue;
+        };
+        let take = pairs.len().min(SPLICE_TRIES);
+        pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
+        let mut cheapest = pairs[..take].to_vec();
+        cheapest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let others = &holes[k..];
+        let (ci, hj, f) = cheapest
+            .iter()
+            .find(|&&(_, _, i, j, f)| clear_of_chain(f.unwrap_or(chain[i]), h[j], &chain, others))
+            .map_or((i0, j0, None), |&(_, _, i, j, f)| (i, j, f));
+        let ci = match f {
+            Some(f) => {
+                chain.insert(ci + 1, f);
+                ci + 1
+            }
+            None => ci,
+        };
         let mut out = chain[..=ci].to_vec();
         out.extend((0..=h.len()).map(|k| h[(hj + k) % h.len()]));
         out.extend_from_slice(&chain[ci..]);
         chain = out;
     }
     chain
+}
+
+/// The unit vector from the point of the polyline `core` nearest to `q` towards `q` (`None`
+/// without a core, or on it).
+fn away_from(core: &[Point], q: Point) -> Option<Point> {
+    use crate::geometry::polygon::nearest_on_segment;
+    let foot = core
+        .windows(2)
+        .map(|w| nearest_on_segment(q, w[0], w[1]))
+        .chain(core.first().copied())
+        .min_by(|a, b| a.distance_squared(q).total_cmp(&b.distance_squared(q)))?;
+    let d = q - foot;
+    let len = d.hypot();
+    (len > 0.0).then(|| (d / len).to_point())
+}
+
+/// Where the ray from `q` along `u` first meets an edge of the open `chain` inside it: the
+/// edge and the point.
+fn ray_hit(chain: &[Point], q: Point, u: Point) -> Option<(usize, Point)> {
+    let u = u.to_vec2();
+    let mut best: Option<(f64, usize, Point)> = None;
+    for (e, w) in chain.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        let ab = b - a;
+        let den = u.cross(ab);
+        if den.abs() < 1e-12 * ab.hypot() {
+            continue;
+        }
+        // q + s u = a + r ab.
+        let aq = a - q;
+        let (s, r) = (aq.cross(ab) / den, aq.cross(u) / den);
+        if s > 0.0 && r > 1e-6 && r < 1.0 - 1e-6 && best.is_none_or(|(bs, _, _)| s < bs) {
+            best = Some((s, e, a + ab * r));
+        }
+    }
+    best.map(|(_, e, f)| (e, f))
+}
+
+/// Whether the segment `a`–`b` crosses no edge of the open `chain` or of the `holes`, and
+/// passes through none of their vertices (a slit along a line of vertices, as from one of two
+/// round dots in a row through the other, touches every edge it meets only at its ends).
+fn clear_of_chain(a: Point, b: Point, chain: &[Point], holes: &[Ring]) -> bool {
+    use crate::geometry::polygon::{nearest_on_segment, segments_cross};
+    let tol = 1e-9 * a.distance(b);
+    let through = |p: &Point| {
+        p.distance(a) > tol
+            && p.distance(b) > tol
+            && nearest_on_segment(*p, a, b).distance(*p) <= tol
+    };
+    chain.windows(2).all(|w| !segments_cross(a, b, w[0], w[1]))
+        && clear(a, b, &Vec::new(), holes)
+        && !chain.iter().chain(holes.iter().flatten()).any(through)
 }

@@ -129,3 +129,58 @@ fn disjoint_shapes_are_reported() {
     let o = overlap(&rect(0.0, 0.0, 1.0, 1.0), &rect(5.0, 5.0, 6.0, 6.0));
     assert!(matches!(layout(&o), Err(Error::NoCrossing { .. })));
 }
+
+#[test]
+fn a_hole_is_spliced_in_along_the_way_away_from_the_core() {
+    // A part over the core's edge y = 0, from (10, 0) round by the top to (0, 0), with a hole
+    // nearer its left side (3 away) than its top (4 away). The shortest slit runs sideways,
+    // square to the way the part sinks, and the part above the hole would have to go round it;
+    // the slit taken runs up, away from the core.
+    let mut c_out = Vec::new();
+    c_out.extend((0..=6).map(|y| Point::new(10.0, y as f64)));
+    c_out.extend((1..=10).map(|x| Point::new(10.0 - x as f64, 6.0)));
+    c_out.extend((1..=6).map(|y| Point::new(0.0, 6.0 - y as f64)));
+    let hole = rect(3.0, 1.0, 5.0, 2.0).remove(0).remove(0);
+    let c_in = vec![Point::new(0.0, 0.0), Point::new(10.0, 0.0)];
+    let sense = signed_area(&c_out);
+    let slit_foot = |chain: &[Point]| {
+        let at = chain.iter().position(|p| hole.contains(p)).unwrap();
+        chain[at - 1]
+    };
+    let nearest = splice_holes(c_out.clone(), std::slice::from_ref(&hole), sense, &[]);
+    assert_eq!(slit_foot(&nearest).x, 0.0);
+    let away = splice_holes(c_out, std::slice::from_ref(&hole), sense, &c_in);
+    assert_eq!(slit_foot(&away).y, 6.0);
+    assert_eq!(away.len(), 7 + 10 + 6 + hole.len() + 2);
+}
+
+#[test]
+fn a_slit_never_runs_through_another_hole() {
+    // Two diamonds in a row on y = 2, in a part over the core's edge x = 0: each is joined
+    // straight away from the core, to the right. From the nearer one, that line runs through
+    // the other's two corners on it; it touches the other's edges only at their ends, and a
+    // slit along it split the part's ring into pieces that touch.
+    let mut c_out: Vec<Point> = [(0.0, 0.0), (10.0, 0.0), (10.0, 4.0), (0.0, 4.0)]
+        .iter()
+        .map(|&(x, y)| Point::new(x, y))
+        .collect();
+    c_out.reverse();
+    let diamond = |x: f64| -> Ring {
+        [(x - 1.0, 2.0), (x, 1.0), (x + 1.0, 2.0), (x, 3.0)]
+            .iter()
+            .map(|&(x, y)| Point::new(x, y))
+            .collect()
+    };
+    let holes = [diamond(3.0), diamond(6.0)];
+    let c_in = vec![Point::new(0.0, 4.0), Point::new(0.0, 0.0)];
+    let sense = signed_area(&c_out);
+    let chain = splice_holes(c_out, &holes, sense, &c_in);
+    for w in chain.windows(2) {
+        for r in &chain {
+            if *r != w[0] && *r != w[1] {
+                let d = crate::geometry::polygon::nearest_on_segment(*r, w[0], w[1]).distance(*r);
+                assert!(d > 1e-9, "{r:?} on the edge {:?}-{:?}", w[0], w[1]);
+            }
+        }
+    }
+}
