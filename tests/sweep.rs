@@ -275,3 +275,20 @@ fn a_hole_is_joined_by_a_slit_that_leaves_it_away_from_the_core() {
     assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
     assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
 }
+
+#[test]
+fn holes_of_a_part_cut_apart_are_slit_away_from_the_core() {
+    // Remix's long arrow into Heroicons' chat bubble with three dots: the bubble minus the
+    // arrow is attached along the arrow and round the dot the arrowhead reaches. The shortest
+    // slits joined each dot to the next, along the arrow: the part beyond them grew round the
+    // dots, and what was played crossed itself at 56 instants, folded 0.8 % and bared the
+    // core to 0.979. Each dot now leaves upward, away from the arrow.
+    let m = played_icons(
+        "remixicon/arrow-right-long-fill.svg",
+        "heroicons/chat-bubble-left-ellipsis.svg",
+    );
+    assert_eq!(m.proper_crossing_frames, 0);
+    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
+}

@@ -54,6 +54,12 @@ pub(super) fn slit_open(
     core_edges: &HashSet<(Key, Key)>,
 ) -> Option<Ring> {
     let mut ring = outline.clone();
+    // The core's edges along the outline and the holes, for the way away from it.
+    let core_segments: Vec<(Point, Point)> = std::iter::once(outline)
+        .chain(holes)
+        .flat_map(|r| (0..r.len()).map(move |i| (r[i], r[(i + 1) % r.len()])))
+        .filter(|&(a, b)| core_edges.contains(&edge_key(a, b)))
+        .collect();
     for (k, hole) in holes.iter().enumerate() {
         let mut h = hole.clone();
         if signed_area(&h) * signed_area(outline) > 0.0 {
@@ -74,7 +80,11 @@ pub(super) fn slit_open(
             continue;
         }
         let rest = &holes[k..];
-        let (mut i, mut j) = shortest_slit(&ring, &h, rest, core_edges)?;
+        let away: Vec<Option<Point>> = h
+            .iter()
+            .map(|&q| away_from_segments(core_segments.iter().copied(), q))
+            .collect();
+        let (mut i, mut j) = shortest_slit(&ring, &h, rest, core_edges, &away)?;
         // A slit from the foot of an earlier one (on an outline with few vertices, the same
         // nearest corner for every hole) leaves pieces of no width between them that no cut
         // can part: a slit to the nearest point of an edge off the core is taken instead.
@@ -128,23 +138,43 @@ fn free_vertices(r: &Ring, core_edges: &HashSet<(Key, Key)>) -> Vec<bool> {
         .collect()
 }
 
-/// Whether the segment `a`–`b` crosses no edge of `ring` or of the holes `rest`.
+/// Whether the segment `a`–`b` crosses no edge of `ring` or of the holes `rest`, and passes
+/// through none of their vertices (a slit along a line of vertices, as through the corner of a
+/// bar it runs past, touches every edge it meets only at their ends).
 fn clear(a: Point, b: Point, ring: &Ring, rest: &[Ring]) -> bool {
-    use crate::geometry::polygon::segments_cross;
-    std::iter::once(ring)
-        .chain(rest.iter())
-        .all(|r| (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()])))
+    use crate::geometry::polygon::{nearest_on_segment, segments_cross};
+    let tol = 1e-9 * a.distance(b);
+    let through = |p: &Point| {
+        p.distance(a) > tol
+            && p.distance(b) > tol
+            && nearest_on_segment(*p, a, b).distance(*p) <= tol
+    };
+    std::iter::once(ring).chain(rest.iter()).all(|r| {
+        (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()]))
+            && !r.iter().any(through)
+    })
 }
 
-/// The shortest clear slit from a vertex `i` of `ring` to a vertex `j` of the hole `h` (of the
-/// eight shortest, else of the next [`SLIT_TRIES`]), between vertices off the core where each
-/// has some, else between any vertices.
+/// The cheapest clear slit from a vertex `i` of `ring` to a vertex `j` of the hole `h` (of the
+/// eight cheapest, else of the next [`SLIT_TRIES`]), between vertices off the core where each
+/// has some, else between any vertices: its length, times 1 + [`SLIT_TURN`] (1 − cos) of its
+/// angle to `away[j]`, the way away from the core at hole vertex `j` (where it has one).
 fn shortest_slit(
     ring: &Ring,
     h: &Ring,
     rest: &[Ring],
     core_edges: &HashSet<(Key, Key)>,
+    away: &[Option<Point>],
 ) -> Option<(usize, usize)> {
+    let cost = |i: usize, j: usize| {
+        let (p, q) = (ring[i], h[j]);
+        let d = p.distance(q);
+        let turn = match away[j] {
+            Some(u) if d > 0.0 => 1.0 - (p - q).dot(u.to_vec2()) / d,
+            _ => 0.0,
+        };
+        d * (1.0 + SLIT_TURN * turn)
+    };
     let (ring_free, h_free) = (
         free_vertices(ring, core_edges),
         free_vertices(h, core_edges),
@@ -152,15 +182,15 @@ fn shortest_slit(
     let any_free = |v: &[bool]| v.iter().any(|&f| f);
     let (need_i, need_j) = (any_free(&ring_free), any_free(&h_free));
     let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(ring.len() * h.len());
-    for (i, p) in ring.iter().enumerate() {
-        if need_i && !ring_free[i] {
+    for (i, &free_i) in ring_free.iter().enumerate() {
+        if need_i && !free_i {
             continue;
         }
-        for (j, q) in h.iter().enumerate() {
-            if need_j && !h_free[j] {
+        for (j, &free_j) in h_free.iter().enumerate() {
+            if need_j && !free_j {
                 continue;
             }
-            pairs.push((p.distance_squared(*q), i, j));
+            pairs.push((cost(i, j), i, j));
         }
     }
     let take = pairs.len().min(8);
@@ -193,7 +223,7 @@ fn shortest_slit(
         }
         let mut all: Vec<(f64, usize, usize)> = (0..ring.len())
             .flat_map(|i| (0..h.len()).map(move |j| (i, j)))
-            .map(|(i, j)| (ring[i].distance_squared(h[j]), i, j))
+            .map(|(i, j)| (cost(i, j), i, j))
             .collect();
         all.sort_by(|a, b| a.0.total_cmp(&b.0));
         all.into_iter()
@@ -353,11 +383,15 @@ pub(super) fn splice_holes(
 /// The unit vector from the point of the polyline `core` nearest to `q` towards `q` (`None`
 /// without a core, or on it).
 fn away_from(core: &[Point], q: Point) -> Option<Point> {
+    away_from_segments(core.windows(2).map(|w| (w[0], w[1])), q)
+}
+
+/// The unit vector from the nearest point of the `segments` to `q` towards `q` (`None`
+/// without segments, or on one).
+fn away_from_segments(segments: impl Iterator<Item = (Point, Point)>, q: Point) -> Option<Point> {
     use crate::geometry::polygon::nearest_on_segment;
-    let foot = core
-        .windows(2)
-        .map(|w| nearest_on_segment(q, w[0], w[1]))
-        .chain(core.first().copied())
+    let foot = segments
+        .map(|(a, b)| nearest_on_segment(q, a, b))
         .min_by(|a, b| a.distance_squared(q).total_cmp(&b.distance_squared(q)))?;
     let d = q - foot;
     let len = d.hypot();
@@ -387,8 +421,7 @@ fn ray_hit(chain: &[Point], q: Point, u: Point) -> Option<(usize, Point)> {
 }
 
 /// Whether the segment `a`–`b` crosses no edge of the open `chain` or of the `holes`, and
-/// passes through none of their vertices (a slit along a line of vertices, as from one of two
-/// round dots in a row through the other, touches every edge it meets only at its ends).
+/// passes through none of their vertices (see [`clear`]).
 fn clear_of_chain(a: Point, b: Point, chain: &[Point], holes: &[Ring]) -> bool {
     use crate::geometry::polygon::{nearest_on_segment, segments_cross};
     let tol = 1e-9 * a.distance(b);
@@ -398,6 +431,6 @@ fn clear_of_chain(a: Point, b: Point, chain: &[Point], holes: &[Ring]) -> bool {
             && nearest_on_segment(*p, a, b).distance(*p) <= tol
     };
     chain.windows(2).all(|w| !segments_cross(a, b, w[0], w[1]))
+        && !chain.iter().any(through)
         && clear(a, b, &Vec::new(), holes)
-        && !chain.iter().chain(holes.iter().flatten()).any(through)
 }

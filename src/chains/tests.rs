@@ -154,33 +154,50 @@ fn a_hole_is_spliced_in_along_the_way_away_from_the_core() {
     assert_eq!(away.len(), 7 + 10 + 6 + hole.len() + 2);
 }
 
-#[test]
-fn a_slit_never_runs_through_another_hole() {
-    // Two diamonds in a row on y = 2, in a part over the core's edge x = 0: each is joined
-    // straight away from the core, to the right. From the nearer one, that line runs through
-    // the other's two corners on it; it touches the other's edges only at their ends, and a
-    // slit along it split the part's ring into pieces that touch.
-    let mut c_out: Vec<Point> = [(0.0, 0.0), (10.0, 0.0), (10.0, 4.0), (0.0, 4.0)]
+/// Whether no vertex of `ring` lies inside one of its edges (a slit run through a vertex).
+fn no_vertex_inside_an_edge(ring: &[Point]) {
+    let n = ring.len();
+    for e in 0..n {
+        let (a, b) = (ring[e], ring[(e + 1) % n]);
+        for r in ring {
+            if *r != a && *r != b {
+                let d = crate::geometry::polygon::nearest_on_segment(*r, a, b).distance(*r);
+                assert!(d > 1e-9, "{r:?} on the edge {a:?}-{b:?}");
+            }
+        }
+    }
+}
+
+/// A 10 × 4 box whose left side is core, and two diamonds in a row on y = 2 inside it.
+fn box_with_two_diamonds() -> (Ring, [Ring; 2]) {
+    let outline: Ring = [(0.0, 0.0), (10.0, 0.0), (10.0, 4.0), (0.0, 4.0)]
         .iter()
         .map(|&(x, y)| Point::new(x, y))
         .collect();
-    c_out.reverse();
     let diamond = |x: f64| -> Ring {
         [(x - 1.0, 2.0), (x, 1.0), (x + 1.0, 2.0), (x, 3.0)]
             .iter()
             .map(|&(x, y)| Point::new(x, y))
             .collect()
     };
-    let holes = [diamond(3.0), diamond(6.0)];
+    (outline, [diamond(3.0), diamond(6.0)])
+}
+
+#[test]
+fn a_slit_never_runs_through_another_hole() {
+    // Each diamond is joined straight away from the core, to the right. From the nearer one,
+    // that line runs through the other's two corners on it; it touches the other's edges only
+    // at their ends, and a slit along it split the part's ring into pieces that touch.
+    let (outline, holes) = box_with_two_diamonds();
+    let mut c_out = outline.clone();
+    c_out.reverse();
     let c_in = vec![Point::new(0.0, 4.0), Point::new(0.0, 0.0)];
     let sense = signed_area(&c_out);
     let chain = splice_holes(c_out, &holes, sense, &c_in);
-    for w in chain.windows(2) {
-        for r in &chain {
-            if *r != w[0] && *r != w[1] {
-                let d = crate::geometry::polygon::nearest_on_segment(*r, w[0], w[1]).distance(*r);
-                assert!(d > 1e-9, "{r:?} on the edge {:?}-{:?}", w[0], w[1]);
-            }
-        }
-    }
+    no_vertex_inside_an_edge(&chain);
+    // Opened whole (a part attached along several stretches is), the same.
+    let mut core = HashSet::default();
+    core.insert(edge_key(outline[3], outline[0]));
+    let ring = slit_open(&outline, &holes, &core).unwrap();
+    no_vertex_inside_an_edge(&ring);
 }
