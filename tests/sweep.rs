@@ -133,6 +133,24 @@ fn played_icons(a: &str, b: &str) -> svgmorph::quality::Measures {
         .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"))
 }
 
+/// Plays `a` into `b` (icons of `tests/corpus/icons`) and asserts what is played is clean: no
+/// proper crossing, the core covered to 0.99, no step back or fold over 0.1 %.
+fn plays_clean(a: &str, b: &str) {
+    let m = played_icons(a, b);
+    assert_eq!(m.proper_crossing_frames, 0, "{a} -> {b}: crossings");
+    assert!(
+        m.min_core_coverage >= 0.99,
+        "{a} -> {b}: core {}",
+        m.min_core_coverage
+    );
+    assert!(
+        m.max_regression <= 0.001,
+        "{a} -> {b}: step back {}",
+        m.max_regression
+    );
+    assert!(m.max_fold <= 0.001, "{a} -> {b}: fold {}", m.max_fold);
+}
+
 #[test]
 fn the_last_refusal_of_the_icon_sweep_morphs() {
     // Tabler's badge round a trapezoid hole into a die round a dot inside that hole: the part
@@ -188,9 +206,7 @@ fn straight_lines_that_would_still_cross_get_keyframes_past_the_budget() {
     // long still crossed after five halvings (5 crossing instants), and while crossing
     // intervals came first an even interval that cut across the core was never halved
     // (core 0.979 as played, 0.9999 in the model).
-    let m = played_icons("ionicons/rose.svg", "heroicons/currency-bangladeshi.svg");
-    assert_eq!(m.proper_crossing_frames, 0);
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    plays_clean("ionicons/rose.svg", "heroicons/currency-bangladeshi.svg");
 }
 
 #[test]
@@ -198,12 +214,10 @@ fn slivers_a_moved_shape_leaves_do_not_count_as_growth() {
     // Remix's arrow-left turned onto arrow-right-down: the turned source covers the
     // destination but for slivers of 5 × 10⁻⁶ of their union, and rounding the written
     // numbers made the slivers' "growth" step back by 61 % of their area.
-    let m = played_icons(
+    plays_clean(
         "remixicon/arrow-left-fill.svg",
         "remixicon/arrow-right-down-fill.svg",
     );
-    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
 
 #[test]
@@ -216,26 +230,17 @@ fn parts_no_single_cut_takes_apart_still_morph() {
         ("ionicons/diamond.svg", "tabler/sign-left.svg"),
         ("tabler/sign-left.svg", "ionicons/diamond.svg"),
     ] {
-        let m = played_icons(a, b);
-        assert!(
-            m.min_core_coverage >= 0.99,
-            "{a} -> {b}: core {}",
-            m.min_core_coverage
-        );
-        assert_eq!(m.proper_crossing_frames, 0, "{a} -> {b}");
+        plays_clean(a, b);
     }
     // Remix's heavy-showers into Heroicons' globe: the cloud minus the globe's cells is a
     // lattice round nine of them, where the region nearest one cell is bounded by several
     // midlines at once (refused, "attached along 12 stretches"); and a piece of it round a
     // cell also owns a core triangle of three edges that touches the cell at a point, which
     // it now leaves as shared outline.
-    let m = played_icons(
+    plays_clean(
         "remixicon/heavy-showers-fill.svg",
         "heroicons/globe-alt.svg",
     );
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
-    assert_eq!(m.proper_crossing_frames, 0);
-    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }
 
 #[test]
@@ -243,12 +248,10 @@ fn a_step_back_between_the_scored_instants_loses_the_choice() {
     // Remix's folder-close into mail-forbid: auto took boundary paths for one part on a
     // score of 0.0017, and its growth stepped back by 3.9 % of the union between the fifty
     // instants it was scored at. The winner's enclosed area is now looked at 400 times.
-    let m = played_icons(
+    plays_clean(
         "remixicon/folder-close-fill.svg",
         "remixicon/mail-forbid-fill.svg",
     );
-    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
 
 #[test]
@@ -257,10 +260,7 @@ fn a_slit_from_a_point_the_outline_passes_twice_leaves_from_the_right_pass() {
     // shortest slits start where earlier slits meet the outline. One left from the wrong pass
     // through that point, the ring crossed itself there, no cut could be triangulated, and
     // the part kept one of its seven runs (170 crossing instants, core 0.846, fold 8.9 %).
-    let m = played_icons("heroicons/eye-slash.svg", "remixicon/shadow-fill.svg");
-    assert_eq!(m.proper_crossing_frames, 0);
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
-    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+    plays_clean("heroicons/eye-slash.svg", "remixicon/shadow-fill.svg");
 }
 
 #[test]
@@ -270,10 +270,7 @@ fn a_hole_is_joined_by_a_slit_that_leaves_it_away_from_the_core() {
     // the window and the chevron, so the cab above the window sank round the window's far
     // side; its vertices bunched at the window's corner and one edge cut across the chevron's
     // bend (core 0.966 as played around t = 0.52, a step back of 0.4 %).
-    let m = played_icons("remixicon/truck-fill.svg", "heroicons/chevron-right.svg");
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
-    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
-    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+    plays_clean("remixicon/truck-fill.svg", "heroicons/chevron-right.svg");
 }
 
 #[test]
@@ -283,12 +280,8 @@ fn holes_of_a_part_cut_apart_are_slit_away_from_the_core() {
     // slits joined each dot to the next, along the arrow: the part beyond them grew round the
     // dots, and what was played crossed itself at 56 instants, folded 0.8 % and bared the
     // core to 0.979. Each dot now leaves upward, away from the arrow.
-    let m = played_icons(
+    plays_clean(
         "remixicon/arrow-right-long-fill.svg",
         "heroicons/chat-bubble-left-ellipsis.svg",
     );
-    assert_eq!(m.proper_crossing_frames, 0);
-    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
-    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
-    assert!(m.max_regression <= 0.001, "step back {}", m.max_regression);
 }

@@ -142,16 +142,25 @@ fn free_vertices(r: &Ring, core_edges: &HashSet<(Key, Key)>) -> Vec<bool> {
 /// through none of their vertices (a slit along a line of vertices, as through the corner of a
 /// bar it runs past, touches every edge it meets only at their ends).
 fn clear(a: Point, b: Point, ring: &Ring, rest: &[Ring]) -> bool {
-    use crate::geometry::polygon::{nearest_on_segment, segments_cross};
+    std::iter::once(ring)
+        .chain(rest)
+        .all(|r| !crosses_ring(a, b, r) && !runs_through(a, b, r))
+}
+
+/// Whether the segment `a`–`b` crosses an edge of the closed ring `r`.
+fn crosses_ring(a: Point, b: Point, r: &[Point]) -> bool {
+    use crate::geometry::polygon::segments_cross;
+    (0..r.len()).any(|e| segments_cross(a, b, r[e], r[(e + 1) % r.len()]))
+}
+
+/// Whether one of `points` lies inside the segment `a`–`b` (off its ends).
+fn runs_through(a: Point, b: Point, points: &[Point]) -> bool {
+    use crate::geometry::polygon::nearest_on_segment;
     let tol = 1e-9 * a.distance(b);
-    let through = |p: &Point| {
+    points.iter().any(|p| {
         p.distance(a) > tol
             && p.distance(b) > tol
             && nearest_on_segment(*p, a, b).distance(*p) <= tol
-    };
-    std::iter::once(ring).chain(rest.iter()).all(|r| {
-        (0..r.len()).all(|e| !segments_cross(a, b, r[e], r[(e + 1) % r.len()]))
-            && !r.iter().any(through)
     })
 }
 
@@ -166,15 +175,7 @@ fn shortest_slit(
     core_edges: &HashSet<(Key, Key)>,
     away: &[Option<Point>],
 ) -> Option<(usize, usize)> {
-    let cost = |i: usize, j: usize| {
-        let (p, q) = (ring[i], h[j]);
-        let d = p.distance(q);
-        let turn = match away[j] {
-            Some(u) if d > 0.0 => 1.0 - (p - q).dot(u.to_vec2()) / d,
-            _ => 0.0,
-        };
-        d * (1.0 + SLIT_TURN * turn)
-    };
+    let cost = |i: usize, j: usize| slit_cost(ring[i], h[j], away[j]);
     let (ring_free, h_free) = (
         free_vertices(ring, core_edges),
         free_vertices(h, core_edges),
@@ -299,6 +300,17 @@ pub(super) fn core_ring_edges(ring: &Ring) -> rustc_hash::FxHashSet<(Key, Key)> 
 /// one towards the core five times.
 const SLIT_TURN: f64 = 2.0;
 
+/// The cost of a slit from hole vertex `q` to `p`: its length, times 1 + [`SLIT_TURN`]
+/// (1 − cos) of its angle to `away`, the way away from the core at `q` (where there is one).
+fn slit_cost(p: Point, q: Point, away: Option<Point>) -> f64 {
+    let d = p.distance(q);
+    let turn = match away {
+        Some(u) if d > 0.0 => 1.0 - (p - q).dot(u.to_vec2()) / d,
+        _ => 0.0,
+    };
+    d * (1.0 + SLIT_TURN * turn)
+}
+
 /// Slits [`splice_holes`] tries, cheapest first, for one that crosses no edge.
 const SPLICE_TRIES: usize = 64;
 
@@ -312,8 +324,8 @@ const SPLICE_TRIES: usize = 64;
 /// its angle to the way away from the core at the hole. A vertex cannot
 /// cross a slit on its way to C_in, so one between the hole and the core (the shortest,
 /// often) sends the part beyond it round the hole; one leaving the hole away from the core
-/// lies along the way the part sinks. Without a core, or where no slit of the cheapest few is
-/// clear, the shortest.
+/// lies along the way the part sinks. Without a core the shortest clear slit (to a vertex);
+/// where none of the cheapest few is clear, the shortest.
 pub(super) fn splice_holes(
     mut chain: Vec<Point>,
     holes: &[Ring],
@@ -335,12 +347,7 @@ pub(super) fn splice_holes(
         let mut pairs: Vec<(f64, f64, usize, usize, Option<Point>)> = Vec::new();
         for (i, p) in chain.iter().enumerate().take(chain.len() - 1).skip(1) {
             for (j, q) in h.iter().enumerate() {
-                let d = p.distance(*q);
-                let turn = match away[j] {
-                    Some(u) if d > 0.0 => 1.0 - (*p - *q).dot(u.to_vec2()) / d,
-                    _ => 0.0,
-                };
-                pairs.push((d * (1.0 + SLIT_TURN * turn), d, i, j, None));
+                pairs.push((slit_cost(*p, *q, away[j]), p.distance(*q), i, j, None));
             }
         }
         for (j, q) in h.iter().enumerate() {
@@ -423,14 +430,10 @@ fn ray_hit(chain: &[Point], q: Point, u: Point) -> Option<(usize, Point)> {
 /// Whether the segment `a`–`b` crosses no edge of the open `chain` or of the `holes`, and
 /// passes through none of their vertices (see [`clear`]).
 fn clear_of_chain(a: Point, b: Point, chain: &[Point], holes: &[Ring]) -> bool {
-    use crate::geometry::polygon::{nearest_on_segment, segments_cross};
-    let tol = 1e-9 * a.distance(b);
-    let through = |p: &Point| {
-        p.distance(a) > tol
-            && p.distance(b) > tol
-            && nearest_on_segment(*p, a, b).distance(*p) <= tol
-    };
+    use crate::geometry::polygon::segments_cross;
     chain.windows(2).all(|w| !segments_cross(a, b, w[0], w[1]))
-        && !chain.iter().any(through)
-        && clear(a, b, &Vec::new(), holes)
+        && !runs_through(a, b, chain)
+        && holes
+            .iter()
+            .all(|r| !crosses_ring(a, b, r) && !runs_through(a, b, r))
 }
