@@ -1,5 +1,7 @@
 //! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey),
-//! within a window: for looking at where in-between outlines meet.
+//! within a window: for looking at where in-between outlines meet. Where the rings' winding
+//! number is neither 0 nor the fill's sign (a fold) is filled red, on a 400-row grid of the
+//! window, and the frame's area and exact fold area are printed.
 //!
 //! `cargo run --release -p svgmorph-tools --bin frame_svg -- A.svg B.svg T OUT.svg [X0 Y0 X1 Y1] [--method M]`
 
@@ -62,7 +64,49 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
+    // Where the winding number is neither 0 nor the fill's sign (a fold), on a 400-row grid:
+    // red squares.
+    let rings = m.rings_at(t);
+    let total: f64 = rings
+        .iter()
+        .map(|r| svgmorph::geometry::signed_area(r))
+        .sum();
+    let sign = if total >= 0.0 { 1 } else { -1 };
+    eprintln!(
+        "area {total:.5}, fold {:.5}",
+        svgmorph::quality::fold_area(&rings)
+    );
+    let step = (x1 - x0).max(y1 - y0) / 400.0;
+    for iy in 0..400 {
+        for ix in 0..400 {
+            let p = kurbo::Point::new(x0 + (ix as f64 + 0.5) * step, y0 + (iy as f64 + 0.5) * step);
+            let w: i32 = rings.iter().map(|r| winding(r, p)).sum();
+            if w != 0 && w != sign {
+                s += &format!(
+                    "<rect x=\"{:.4}\" y=\"{:.4}\" width=\"{step}\" height=\"{step}\" fill=\"rgba(255,0,0,0.6)\"/>",
+                    p.x - step / 2.0,
+                    p.y - step / 2.0
+                );
+            }
+        }
+    }
     s += "</svg>";
     std::fs::write(out, s)?;
     Ok(())
+}
+
+/// Winding number of a ring round a point (counter-clockwise in y-up terms counts +1, as
+/// `signed_area` does).
+fn winding(ring: &[kurbo::Point], p: kurbo::Point) -> i32 {
+    let mut w = 0;
+    for (i, a) in ring.iter().enumerate() {
+        let b = ring[(i + 1) % ring.len()];
+        let cross = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+        if a.y <= p.y && b.y > p.y && cross > 0.0 {
+            w += 1;
+        } else if a.y > p.y && b.y <= p.y && cross < 0.0 {
+            w -= 1;
+        }
+    }
+    w
 }
