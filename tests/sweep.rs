@@ -285,3 +285,21 @@ fn holes_of_a_part_cut_apart_are_slit_away_from_the_core() {
         "heroicons/chat-bubble-left-ellipsis.svg",
     );
 }
+
+#[test]
+fn a_vertex_passes_each_corner_of_its_path_as_the_front_reaches_it() {
+    // Remix's takeaway scooter into its left chevron: the box on the scooter's back, with a
+    // slot as its hole, sinks into the chevron. The slot's bottom corner takes a path along
+    // the slot's bottom edge, round the slot's far corner, to its foot: that corner is less
+    // deep than what is left of the path after it. Timed by the length of its path, the vertex
+    // reached it before the front and ran through its neighbours still waiting on that edge
+    // (a fold of 0.15 % as played). Timed by the depth of the points it passes, it does not.
+    plays_clean(
+        "remixicon/takeaway-fill.svg",
+        "remixicon/arrow-left-s-fill.svg",
+    );
+    // Ionicons' radio into Heroicons' map: the same along the radio's arcs, a fold of 1.3 %
+    // and 94 instants that crossed as played.
+    let m = played_icons("ionicons/radio.svg", "heroicons/map.svg");
+    assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
+}

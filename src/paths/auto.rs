@@ -1,7 +1,8 @@
 //! Choosing a method per part (the paper's conclusion asks for it).
 //!
 //! `auto` builds every candidate for a part — Depth (a front at one depth inside the part),
-//! Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
+//! first with each vertex timed by the depth of the points it passes where that differs from
+//! timing it by what is left of its path, then timed by length, Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
 //! test, and Midpoint — and keeps the one with the lowest [`score`]: the part's moving
 //! stretch (what is drawn of it, its hairline crossings untangled as the morph's frames are)
 //! is sampled at ten instants and where Perimeter's front passes v_I, and each crossing counts
@@ -20,6 +21,8 @@ use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
 use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
 use i_overlay::core::overlay_rule::OverlayRule;
+use std::cell::RefCell;
+use std::rc::Rc;
 
 /// Why a part got its paths.
 #[derive(Clone, Debug)]
@@ -138,13 +141,29 @@ fn candidates<'a>(
         Method::Projection => vec![Box::new(|| {
             Some(projection(part, projection::side_test(part)))
         })],
-        Method::Auto => vec![
-            Box::new(|| depth::depth(part, same_ring(mm, part))),
-            Box::new(|| perimeter::taut_paths(part, mm)),
-            Box::new(|| Some(perimeter::boundary_paths(part, mm))),
-            Box::new(|| Some(projection(part, projection::side_test(part)))),
-            Box::new(|| Some(midpoint::midpoint_on(part, mm))),
-        ],
+        Method::Auto => {
+            // Both timings of Depth from one build: timed by the depth it passes where that
+            // differs, then by length (kept from the first build for the second candidate).
+            let kept: Rc<RefCell<Option<Option<PartPaths>>>> = Rc::default();
+            let keep = Rc::clone(&kept);
+            vec![
+                Box::new(move || {
+                    let (by_length, by_level) = depth::depth_both(part, same_ring(mm, part))
+                        .map_or((None, None), |(l, d)| (Some(l), d));
+                    *keep.borrow_mut() = Some(by_length);
+                    by_level
+                }),
+                Box::new(move || {
+                    kept.borrow_mut()
+                        .take()
+                        .unwrap_or_else(|| depth::depth(part, same_ring(mm, part)))
+                }),
+                Box::new(|| perimeter::taut_paths(part, mm)),
+                Box::new(|| Some(perimeter::boundary_paths(part, mm))),
+                Box::new(|| Some(projection(part, projection::side_test(part)))),
+                Box::new(|| Some(midpoint::midpoint_on(part, mm))),
+            ]
+        }
     }
 }
 

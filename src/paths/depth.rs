@@ -7,16 +7,20 @@
 //! reaches sooner). At progress u the front is at depth (1 − u)·D, D the longest of the paths:
 //! a vertex waits on C_out until the front reaches it, then keeps level with it, and so the
 //! vertices lie on the level set of depth, the front an idealised growth from the core would
-//! have. Feet are kept in order along C_in, and every C_in vertex no foot lands on gets a vertex
-//! of its own, starting on the C_out edge between the vertices whose feet surround it, so the
-//! part traces C_out at u = 0 and lies flat on C_in at u = 1.
+//! have. Where keeping its foot in order makes a path longer than the vertex's depth, the
+//! vertex keeps level by the depth of the points it passes, not by what is left of its path
+//! (see [`level_knots`]). Feet are kept in order along C_in, and every C_in vertex no foot
+//! lands on gets a vertex of its own, starting on the C_out edge between the vertices whose
+//! feet surround it, so the part traces C_out at u = 0 and lies flat on C_in at u = 1.
 
 use super::{Motion, PartPaths, Used, VertexPath};
 use crate::chains::Part;
 use crate::distance::part_ring;
 use crate::geometry::geodesic::Triangulation;
 use crate::geometry::polygon::{chain_length, nearest_on_segment};
-use crate::geometry::Point;
+use crate::geometry::resample::cumulative_lengths;
+use crate::geometry::{point_key, Point};
+use std::collections::HashMap;
 
 /// Share of the deepest depth within which a descent counts as having reached C_in.
 const REACHED: f64 = 1e-6;
@@ -24,9 +28,18 @@ const REACHED: f64 = 1e-6;
 /// Feet within this much (in C_in vertex steps) of a C_in vertex land on it.
 const ON_VERTEX: f64 = 1e-9;
 
-/// The part's paths by depth growing; `None` when it cannot be triangulated or a vertex has no
-/// path inside it.
+/// The part's paths by depth growing, each vertex timed by what is left of its path; `None`
+/// when it cannot be triangulated or a vertex has no path inside it.
 pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPaths> {
+    depth_both(part, tri).map(|(by_length, _)| by_length)
+}
+
+/// [`depth`], and the same paths with each vertex timed by the depth of the points it passes
+/// ([`level_knots`]) where that times some vertex otherwise.
+pub(crate) fn depth_both(
+    part: &Part,
+    tri: Option<&Triangulation>,
+) -> Option<(PartPaths, Option<PartPaths>)> {
     let ring = part_ring(part);
     let m = part.c_out.len().checked_sub(2)?;
     if part.c_in.is_empty() {
@@ -40,7 +53,7 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
             &own
         }
     };
-    let (feet, mut walked) = feet(part, &ring, tri)?;
+    let (feet, mut walked, field) = feet(part, &ring, tri)?;
     let moving = moving_vertices(part, &feet);
     let mut walks = Vec::with_capacity(moving.len());
     // The depth of each C_out vertex: the length of its shortest path (0 at v_I0 and v_I1).
@@ -70,34 +83,71 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
     if !(deepest > 0.0 && deepest.is_finite()) {
         return None;
     }
-    // Depth falls at the front's speed along a shortest path: a vertex waits until the front,
-    // at depth (1 − u)·deepest, reaches it, then keeps level with it. A vertex of its own for a
-    // C_in vertex leaves with its neighbours on C_out (at the depth between theirs) and arrives
-    // with them.
-    let paths = walks
-        .into_iter()
-        .zip(&moving)
-        .map(|((_, points), &(_, _, k, s))| {
-            let start = if s == 0.0 {
-                depth_of[k]
-            } else {
-                depth_of[k] + s * (depth_of[k + 1] - depth_of[k])
-            };
-            VertexPath::new(
-                points,
-                &[(0.0, 0.0), (1.0 - start / deepest, 0.0), (1.0, 1.0)],
-            )
-        })
-        .collect::<Vec<_>>();
-    Some(PartPaths {
+    let timed = timings(&ring, &walks, &moving, &depth_of, &field, deepest);
+    let of = |paths: Vec<VertexPath>, used: Used| PartPaths {
         kind: part.kind,
         v0: ring[0],
         v1: ring[m + 1],
         k0: paths.len() / 2,
         motion: Motion::Each(paths),
-        used: Used::Depth,
+        used,
         inside: None,
-    })
+    };
+    let by_level = timed.iter().any(|(_, l)| l.is_some()).then(|| {
+        let paths = walks
+            .iter()
+            .zip(&timed)
+            .map(|((_, points), (length, level))| {
+                VertexPath::new(points.clone(), level.as_ref().unwrap_or(length))
+            })
+            .collect();
+        of(paths, Used::DepthByLevel)
+    });
+    let by_length = walks
+        .into_iter()
+        .zip(&timed)
+        .map(|((_, points), (length, _))| VertexPath::new(points, length))
+        .collect();
+    Some((of(by_length, Used::Depth), by_level))
+}
+
+/// Knots of a vertex's timing along its path, (u, share of the path).
+type Knots = Vec<(f64, f64)>;
+
+/// Each moving vertex's timing by what is left of its path and, where that differs, by the
+/// depth of the points it passes ([`level_knots`]). Depth falls at the front's speed along a
+/// shortest path: a vertex waits until the front, at depth (1 − u)·deepest, reaches it, then
+/// keeps level with it. A vertex of its own for a C_in vertex leaves with its neighbours on
+/// C_out (at the depth between theirs) and arrives with them.
+fn timings(
+    ring: &[Point],
+    walks: &[(f64, Vec<Point>)],
+    moving: &[(Point, f64, usize, f64)],
+    depth_of: &[f64],
+    field: &[f64],
+    deepest: f64,
+) -> Vec<(Knots, Option<Knots>)> {
+    let at_vertex = depth_at_vertices(ring, field);
+    walks
+        .iter()
+        .zip(moving)
+        .map(|((len, points), &(_, _, k, s))| {
+            let (start, here) = if s == 0.0 {
+                (depth_of[k], field[k])
+            } else {
+                (
+                    depth_of[k] + s * (depth_of[k + 1] - depth_of[k]),
+                    field[k] + s * (field[(k + 1) % field.len()] - field[k]),
+                )
+            };
+            let by_length = vec![(0.0, 0.0), (1.0 - start / deepest, 0.0), (1.0, 1.0)];
+            // (A vertex of its own for a C_in vertex keeps to its neighbours' timing.)
+            let by_level = (s == 0.0)
+                .then(|| level_knots(points, *len, here, deepest, &at_vertex))
+                .flatten();
+            (by_length, by_level)
+        })
+        .collect()
 }
 
 /// Each interior C_out vertex's foot, as a position along C_in (vertex j at j), kept in order:
@@ -110,7 +160,7 @@ fn feet(
     part: &Part,
     ring: &[Point],
     tri: &Triangulation,
-) -> Option<(Vec<f64>, Vec<Option<Vec<Point>>>)> {
+) -> Option<(Vec<f64>, Vec<Option<Vec<Point>>>, Vec<f64>)> {
     let m = part.c_out.len() - 2;
     let i1 = m + 1;
     let mut sources: Vec<usize> = (i1..ring.len()).collect();
@@ -150,7 +200,67 @@ fn feet(
         walked.push((at == chosen).then_some(path));
         last = at;
     }
-    Some((feet, walked))
+    Some((feet, walked, d))
+}
+
+/// The depth inside the part (from C_in) at each ring point, by its position: where the ring
+/// passes one point twice (a slit), the lesser.
+fn depth_at_vertices(ring: &[Point], field: &[f64]) -> HashMap<(u64, u64), f64> {
+    let mut at: HashMap<(u64, u64), f64> = HashMap::with_capacity(ring.len());
+    for (p, &d) in ring.iter().zip(field) {
+        let e = at.entry(point_key(*p)).or_insert(d);
+        *e = e.min(d);
+    }
+    at
+}
+
+/// Knots that keep a vertex level with the front by the depth of the points it passes, not by
+/// what is left of its own path: it leaves when the front, at depth (1 − u)·`deepest`, reaches
+/// its depth `here`, and passes each corner of its path when the front reaches the corner's
+/// depth (where its path runs along a level of depth, at once). `None` where the two agree
+/// (what is left of the path is the depth all the way: the straightest way down). Where a
+/// corner on the way is less deep than what is left of the path after it (a path that hugs a
+/// hole or a bend to a foot that is no longer the nearest point of C_in from there), a vertex
+/// timed by its length would pass the corner before the front reaches it: through the
+/// vertices still waiting there, and folded over them.
+fn level_knots(
+    points: &[Point],
+    len: f64,
+    here: f64,
+    deepest: f64,
+    at_vertex: &HashMap<(u64, u64), f64>,
+) -> Option<Vec<(f64, f64)>> {
+    if !(len > 0.0 && here.is_finite()) {
+        return None;
+    }
+    let cum = cumulative_lengths(points);
+    let last = points.len() - 1;
+    // What is left of the depth at each point: no more than the path left, never rising.
+    let mut left = Vec::with_capacity(points.len());
+    let mut low = f64::INFINITY;
+    for (i, p) in points.iter().enumerate() {
+        let d = match i {
+            0 => here,
+            _ if i == last => 0.0,
+            _ => at_vertex
+                .get(&point_key(*p))
+                .copied()
+                .unwrap_or(f64::INFINITY),
+        };
+        low = low.min(d).min(len - cum[i]);
+        left.push(low);
+    }
+    let tol = 1e-6 * deepest;
+    if left.iter().zip(&cum).all(|(&l, &c)| l >= len - c - tol) {
+        return None;
+    }
+    let mut knots = vec![(0.0, 0.0)];
+    knots.extend(
+        left.iter()
+            .zip(&cum)
+            .map(|(&l, &c)| (1.0 - l / deepest, c / len)),
+    );
+    Some(knots)
 }
 
 /// The moving vertices: (start, foot, C_out vertex before it, share of the way to the next),
@@ -283,6 +393,34 @@ mod tests {
             }
             proptest::prop_assert_eq!(Segments::new(&chain).nearest(p), (best.1, best.2));
         }
+    }
+
+    #[test]
+    fn a_path_longer_than_its_depth_keeps_level_with_the_front_by_depth() {
+        // Three deep at the start, along a level stretch 4 long (its corner still three deep),
+        // then straight down: 7 long. Timed by its length the vertex would leave at u = 0.3,
+        // with the front 7 deep, and pass the vertices waiting on the level stretch.
+        let path = vec![
+            Point::new(0.0, 0.0),
+            Point::new(4.0, 0.0),
+            Point::new(4.0, -3.0),
+        ];
+        let at: HashMap<(u64, u64), f64> = [(point_key(path[1]), 3.0)].into_iter().collect();
+        let knots = level_knots(&path, 7.0, 3.0, 10.0, &at).expect("a path longer than its depth");
+        let v = VertexPath::new(path.clone(), &knots);
+        // It waits until the front is 3 deep (u = 0.7), is at its corner then, and keeps level
+        // with the front on its way down.
+        assert!(v.at(0.69).distance(path[0]) < 1e-9, "{knots:?}");
+        assert!(v.at(0.7).distance(path[1]) < 1e-9, "{knots:?}");
+        assert!(
+            v.at(0.85).distance(Point::new(4.0, -1.5)) < 1e-9,
+            "{knots:?}"
+        );
+        assert!(v.at(1.0).distance(path[2]) < 1e-9, "{knots:?}");
+        // The straightest way down (depth as long as what is left of the path): as timed by
+        // its length.
+        let straight = vec![Point::new(4.0, 0.0), Point::new(4.0, -3.0)];
+        assert!(level_knots(&straight, 3.0, 3.0, 10.0, &HashMap::new()).is_none());
     }
 
     /// A bump 10 wide and 4 high grown on the x axis: C_in along the axis, C_out up, across

@@ -66,8 +66,10 @@ pub enum Used {
     Midpoint,
     /// Projection growing in this variant.
     Projection(projection::Variant),
-    /// Depth growing.
+    /// Depth growing, each vertex timed by what is left of its path.
     Depth,
+    /// Depth growing, each vertex timed by the depth of the points it passes.
+    DepthByLevel,
 }
 
 impl std::fmt::Display for Used {
@@ -77,6 +79,7 @@ impl std::fmt::Display for Used {
             Used::Perimeter(_) => write!(f, "perimeter (taut)"),
             Used::Midpoint => write!(f, "midpoint"),
             Used::Depth => write!(f, "depth"),
+            Used::DepthByLevel => write!(f, "depth (timed by the depth it passes)"),
             Used::Projection(projection::Variant::Direct) => write!(f, "projection (direct)"),
             Used::Projection(projection::Variant::ThroughBase) => {
                 write!(f, "projection (through the base line)")
