@@ -94,6 +94,21 @@ pub(crate) fn winding_areas(rings: &[super::Ring]) -> (f64, f64) {
     (area(FillRule::Positive), area(FillRule::Negative))
 }
 
+/// Area where the rings' winding number is neither 0 nor the sign of their total area (a
+/// region covered k times the fill's way counted k − 1 times), from their signed area and
+/// [`winding_areas`]; see `quality::fold_area`.
+pub(crate) fn fold_area(rings: &[super::Ring]) -> f64 {
+    let total: f64 = rings.iter().map(|r| super::signed_area(r)).sum();
+    let (positive, negative) = winding_areas(rings);
+    let (along, against) = if total >= 0.0 {
+        (positive, negative)
+    } else {
+        (negative, positive)
+    };
+    // ∫ |w| over the fill's side is |total| + against; what the fill draws once is `along`.
+    (total.abs() + 2.0 * against - along).max(0.0)
+}
+
 /// Area of the boolean combination of two regions.
 pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
     region_area(&boolean(a, b, rule))

@@ -1,8 +1,7 @@
 //! Choosing a method per part (the paper's conclusion asks for it).
 //!
 //! `auto` builds every candidate for a part — Depth (a front at one depth inside the part),
-//! first with each vertex timed by the depth of the points it passes where that differs from
-//! timing it by what is left of its path, then timed by length, Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
+//! Perimeter with taut and with boundary paths, Projection in the variant of the paper's side
 //! test, and Midpoint — and keeps the one with the lowest [`score`]: the part's moving
 //! stretch (what is drawn of it, its hairline crossings untangled as the morph's frames are)
 //! is sampled at ten instants and where Perimeter's front passes v_I, and each crossing counts
@@ -12,11 +11,14 @@
 //! earlier candidate in that order, so the choice is deterministic. The winner's growth is
 //! then looked at 400 times, on the area its outline encloses alone; where it steps back
 //! between the instants scored, every candidate is built and charged its own step back.
+//! Where Depth wins but folds over itself, Depth with each vertex timed by the depth of the
+//! points it passes takes its place if it folds less and scores no worse
+//! ([`by_level_where_length_folds`]).
 
 use super::{depth, midpoint, perimeter, projection, Method, PartPaths, PathShape, Used};
 use crate::chains::{Part, PartKind};
 use crate::distance::{part_ring, Matching};
-use crate::geometry::boolean::boolean_areas;
+use crate::geometry::boolean::{boolean_areas, fold_area};
 use crate::geometry::polygon::{chain_length, open_crossings_up_to, signed_area};
 use crate::geometry::untangle::{untangle, UNTANGLE_REACH};
 use crate::geometry::Point;
@@ -50,7 +52,8 @@ pub(crate) fn build(
 ) -> (PartPaths, Choice) {
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
-    let candidates = candidates(part, mm, method, shape);
+    let level: Rc<RefCell<Option<PartPaths>>> = Rc::default();
+    let candidates = candidates(part, mm, method, shape, &level);
     let instants = score_instants(&mm.levels);
     let scored =
         method == Method::Auto || (method == Method::Perimeter && shape == PathShape::Auto);
@@ -79,6 +82,9 @@ pub(crate) fn build(
             best_score = best_score.min(s);
         }
         built.push((s, p));
+    }
+    if scored {
+        by_level_where_length_folds(&mut built, level.borrow_mut().take(), part, &instants);
     }
     let mut untried = unbuilt.len();
     // A step back of the winner's growth between the instants scored (a front that doubles
@@ -123,6 +129,7 @@ fn candidates<'a>(
     mm: &'a Matching,
     method: Method,
     shape: PathShape,
+    level: &Rc<RefCell<Option<PartPaths>>>,
 ) -> Vec<Candidate<'a>> {
     match method {
         Method::Perimeter => match shape {
@@ -142,21 +149,15 @@ fn candidates<'a>(
             Some(projection(part, projection::side_test(part)))
         })],
         Method::Auto => {
-            // Both timings of Depth from one build: timed by the depth it passes where that
-            // differs, then by length (kept from the first build for the second candidate).
-            let kept: Rc<RefCell<Option<Option<PartPaths>>>> = Rc::default();
-            let keep = Rc::clone(&kept);
+            // Depth timed by length; timed by the depth it passes kept aside from the same
+            // build, for where the first folds ([`by_level_where_length_folds`]).
+            let keep = Rc::clone(level);
             vec![
                 Box::new(move || {
                     let (by_length, by_level) = depth::depth_both(part, same_ring(mm, part))
                         .map_or((None, None), |(l, d)| (Some(l), d));
-                    *keep.borrow_mut() = Some(by_length);
-                    by_level
-                }),
-                Box::new(move || {
-                    kept.borrow_mut()
-                        .take()
-                        .unwrap_or_else(|| depth::depth(part, same_ring(mm, part)))
+                    *keep.borrow_mut() = by_level;
+                    by_length
                 }),
                 Box::new(|| perimeter::taut_paths(part, mm)),
                 Box::new(|| Some(perimeter::boundary_paths(part, mm))),
@@ -164,6 +165,63 @@ fn candidates<'a>(
                 Box::new(|| Some(midpoint::midpoint_on(part, mm))),
             ]
         }
+    }
+}
+
+/// Fold, as a share of the part's area, above which Depth timed by length gives way to Depth
+/// timed by the depth it passes where that folds less.
+const FOLDS: f64 = 1e-3;
+
+/// The largest fold of the area enclosed by the part's moving stretch and C_in (as a share of
+/// the part's area) at the instants whose crossings count.
+fn part_fold(paths: &PartPaths, part: &Part, instants: &[(f64, bool)]) -> f64 {
+    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
+        .iter()
+        .rev()
+        .copied()
+        .collect();
+    let area = signed_area(&part_ring(part)).abs().max(1e-300);
+    instants
+        .iter()
+        .filter(|&&(_, counted)| counted)
+        .map(|&(u, _)| {
+            let t = match paths.kind {
+                PartKind::Absorbed => u,
+                PartKind::Grown => 1.0 - u,
+            };
+            let mut ring = paths.section_at(t);
+            ring.extend(&back);
+            fold_area(&[ring]) / area
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Where Depth timed by length wins but folds over itself by more than [`FOLDS`] (a vertex
+/// whose path hugs a hole or a bend passes its corner before the front does, through the
+/// vertices still waiting there), and Depth timed by the depth it passes (`by_level`) folds
+/// less and scores no worse: the latter, in its place. Timing by the depth passed is not
+/// taken everywhere: a part whose deepest points lie far from the rest keeps more outline so
+/// timed (a square sinking into a dot at its middle stays whole, then rounds), and its timing
+/// parts from that of the parts beside it (notches where a grown part meets an absorbed one).
+fn by_level_where_length_folds(
+    built: &mut [(f64, PartPaths)],
+    by_level: Option<PartPaths>,
+    part: &Part,
+    instants: &[(f64, bool)],
+) {
+    let (Some(w), Some(by_level)) = (pick(built), by_level) else {
+        return;
+    };
+    if built[w].1.used != Used::Depth {
+        return;
+    }
+    let folds = part_fold(&built[w].1, part, instants);
+    if folds <= FOLDS || part_fold(&by_level, part, instants) >= folds {
+        return;
+    }
+    let s = score_at(&by_level, part, f64::INFINITY, instants);
+    if s <= built[w].0 + TIE {
+        built[w] = (s, by_level);
     }
 }
 

@@ -9,7 +9,7 @@ pub mod played;
 
 pub use crate::geometry::crossing_depth;
 
-use crate::geometry::boolean::{boolean, boolean_area, winding_areas};
+use crate::geometry::boolean::{boolean, boolean_area};
 use crate::geometry::polygon::{bbox, crossing_pairs, region_area, ring_length, signed_area};
 use crate::geometry::{Region, Ring};
 use crate::Morph;
@@ -266,15 +266,7 @@ impl<'a> Reference<'a> {
 /// fills with a positive and with a negative winding: a fold as thin as rounding makes it
 /// counts by its own area, whichever way it lies.
 pub fn fold_area(rings: &[Ring]) -> f64 {
-    let total: f64 = rings.iter().map(|r| signed_area(r)).sum();
-    let (positive, negative) = winding_areas(rings);
-    let (along, against) = if total >= 0.0 {
-        (positive, negative)
-    } else {
-        (negative, positive)
-    };
-    // ∫ |w| over the fill's side is |total| + against; what the fill draws once is `along`.
-    (total.abs() + 2.0 * against - along).max(0.0)
+    crate::geometry::boolean::fold_area(rings)
 }
 
 /// Measures a morph at `frames` evenly spaced instants of morph time.
