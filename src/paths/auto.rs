@@ -52,7 +52,7 @@ pub(crate) fn build(
 ) -> (PartPaths, Choice) {
     let depth = mm.levels.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let area = signed_area(&part_ring(part)).abs();
-    let level: Rc<RefCell<Option<PartPaths>>> = Rc::default();
+    let level: Rc<RefCell<Option<Vec<Option<depth::Knots>>>>> = Rc::default();
     let candidates = candidates(part, mm, method, shape, &level);
     let instants = score_instants(&mm.levels);
     let scored =
@@ -129,7 +129,7 @@ fn candidates<'a>(
     mm: &'a Matching,
     method: Method,
     shape: PathShape,
-    level: &Rc<RefCell<Option<PartPaths>>>,
+    level: &Rc<RefCell<Option<Vec<Option<depth::Knots>>>>>,
 ) -> Vec<Candidate<'a>> {
     match method {
         Method::Perimeter => match shape {
@@ -198,14 +198,14 @@ fn part_fold(paths: &PartPaths, part: &Part, instants: &[(f64, bool)]) -> f64 {
 
 /// Where Depth timed by length wins but folds over itself by more than [`FOLDS`] (a vertex
 /// whose path hugs a hole or a bend passes its corner before the front does, through the
-/// vertices still waiting there), and Depth timed by the depth it passes (`by_level`) folds
-/// less and scores no worse: the latter, in its place. Timing by the depth passed is not
+/// vertices still waiting there), and Depth timed by the depth it passes (its knots
+/// `by_level`, from the same build) folds less and scores no worse: the latter, in its place. Timing by the depth passed is not
 /// taken everywhere: a part whose deepest points lie far from the rest keeps more outline so
 /// timed (a square sinking into a dot at its middle stays whole, then rounds), and its timing
 /// parts from that of the parts beside it (notches where a grown part meets an absorbed one).
 fn by_level_where_length_folds(
     built: &mut [(f64, PartPaths)],
-    by_level: Option<PartPaths>,
+    by_level: Option<Vec<Option<depth::Knots>>>,
     part: &Part,
     instants: &[(f64, bool)],
 ) {
@@ -216,7 +216,11 @@ fn by_level_where_length_folds(
         return;
     }
     let folds = part_fold(&built[w].1, part, instants);
-    if folds <= FOLDS || part_fold(&by_level, part, instants) >= folds {
+    if folds <= FOLDS {
+        return;
+    }
+    let by_level = depth::retimed(&built[w].1, &by_level);
+    if part_fold(&by_level, part, instants) >= folds {
         return;
     }
     let s = score_at(&by_level, part, f64::INFINITY, instants);

@@ -7,11 +7,12 @@
 //! reaches sooner). At progress u the front is at depth (1 − u)·D, D the longest of the paths:
 //! a vertex waits on C_out until the front reaches it, then keeps level with it, and so the
 //! vertices lie on the level set of depth, the front an idealised growth from the core would
-//! have. Where keeping its foot in order makes a path longer than the vertex's depth, the
-//! vertex keeps level by the depth of the points it passes, not by what is left of its path
-//! (see [`level_knots`]). Feet are kept in order along C_in, and every C_in vertex no foot
-//! lands on gets a vertex of its own, starting on the C_out edge between the vertices whose
-//! feet surround it, so the part traces C_out at u = 0 and lies flat on C_in at u = 1.
+//! have. Where a path hugs a hole or a bend (a corner on it less deep than what is left of the
+//! path after it), the same paths can instead be timed by the depth of the points they pass
+//! ([`level_knots`], [`retimed`]); `auto` takes that where the timing by length folds. Feet
+//! are kept in order along C_in, and every C_in vertex no foot lands on gets a vertex of its
+//! own, starting on the C_out edge between the vertices whose feet surround it, so the part
+//! traces C_out at u = 0 and lies flat on C_in at u = 1.
 
 use super::{Motion, PartPaths, Used, VertexPath};
 use crate::chains::Part;
@@ -34,12 +35,13 @@ pub(crate) fn depth(part: &Part, tri: Option<&Triangulation>) -> Option<PartPath
     depth_both(part, tri).map(|(by_length, _)| by_length)
 }
 
-/// [`depth`], and the same paths with each vertex timed by the depth of the points it passes
-/// ([`level_knots`]) where that times some vertex otherwise.
+/// [`depth`], and where some vertex would be timed otherwise by the depth of the points it
+/// passes ([`level_knots`]), those vertices' knots (for [`retimed`]).
+#[allow(clippy::type_complexity)]
 pub(crate) fn depth_both(
     part: &Part,
     tri: Option<&Triangulation>,
-) -> Option<(PartPaths, Option<PartPaths>)> {
+) -> Option<(PartPaths, Option<Vec<Option<Knots>>>)> {
     let ring = part_ring(part);
     let m = part.c_out.len().checked_sub(2)?;
     if part.c_in.is_empty() {
@@ -83,36 +85,57 @@ pub(crate) fn depth_both(
     if !(deepest > 0.0 && deepest.is_finite()) {
         return None;
     }
-    let timed = timings(&ring, &walks, &moving, &depth_of, &field, deepest);
-    let of = |paths: Vec<VertexPath>, used: Used| PartPaths {
+    let (by_length, by_level): (Vec<Knots>, Vec<Option<Knots>>) =
+        timings(&ring, &walks, &moving, &depth_of, &field, deepest)
+            .into_iter()
+            .unzip();
+    let paths = walks
+        .into_iter()
+        .zip(&by_length)
+        .map(|((_, points), knots)| VertexPath::new(points, knots))
+        .collect();
+    let by_length = PartPaths {
         kind: part.kind,
         v0: ring[0],
         v1: ring[m + 1],
-        k0: paths.len() / 2,
+        k0: moving.len() / 2,
         motion: Motion::Each(paths),
-        used,
+        used: Used::Depth,
         inside: None,
     };
-    let by_level = timed.iter().any(|(_, l)| l.is_some()).then(|| {
-        let paths = walks
-            .iter()
-            .zip(&timed)
-            .map(|((_, points), (length, level))| {
-                VertexPath::new(points.clone(), level.as_ref().unwrap_or(length))
-            })
-            .collect();
-        of(paths, Used::DepthByLevel)
-    });
-    let by_length = walks
-        .into_iter()
-        .zip(&timed)
-        .map(|((_, points), (length, _))| VertexPath::new(points, length))
+    Some((
+        by_length,
+        by_level.iter().any(Option::is_some).then_some(by_level),
+    ))
+}
+
+/// Depth's paths `by_length` with each vertex that has knots in `by_level` timed by them
+/// (the depth of the points it passes), as [`depth_both`] gives them.
+pub(crate) fn retimed(by_length: &PartPaths, by_level: &[Option<Knots>]) -> PartPaths {
+    let Motion::Each(paths) = &by_length.motion else {
+        return by_length.clone();
+    };
+    let paths = paths
+        .iter()
+        .zip(by_level)
+        .map(|(p, knots)| match knots {
+            Some(k) => VertexPath::new(p.points.clone(), k),
+            None => p.clone(),
+        })
         .collect();
-    Some((of(by_length, Used::Depth), by_level))
+    PartPaths {
+        kind: by_length.kind,
+        v0: by_length.v0,
+        v1: by_length.v1,
+        k0: by_length.k0,
+        motion: Motion::Each(paths),
+        used: Used::DepthByLevel,
+        inside: by_length.inside.clone(),
+    }
 }
 
 /// Knots of a vertex's timing along its path, (u, share of the path).
-type Knots = Vec<(f64, f64)>;
+pub(crate) type Knots = Vec<(f64, f64)>;
 
 /// Each moving vertex's timing by what is left of its path and, where that differs, by the
 /// depth of the points it passes ([`level_knots`]). Depth falls at the front's speed along a
