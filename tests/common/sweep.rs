@@ -56,23 +56,27 @@ pub struct Outcome {
     pub overlapping: bool,
     /// The measures of what is played, or the error the command line would print.
     pub played: Result<Measures, String>,
-    /// The measures of the morph itself at the same instants (unrounded, no straight lines).
+    /// The measures of the morph itself at the same instants (unrounded, no straight lines),
+    /// where asked for.
     pub model: Option<Measures>,
     /// Seconds to load, morph and write.
     pub seconds: f64,
 }
 
 /// Morphs `a` into `b` with the command line's defaults, writes the animation as the command
-/// line does, and measures what a player plays of it.
+/// line does, and measures what a player plays of it (not the model: [`Outcome::model`] is
+/// `None`).
 pub fn run(a: &Path, b: &Path) -> Outcome {
-    run_with(a, b, &Options::default(), |_| {})
+    run_with(a, b, &Options::default(), false, |_| {})
 }
 
-/// [`run`] with these morph options, and the animation's settings changed by `tune` first.
+/// [`run`] with these morph options, the model measured too where `with_model`, and the
+/// animation's settings changed by `tune` first.
 pub fn run_with(
     a: &Path,
     b: &Path,
     options: &Options,
+    with_model: bool,
     tune: impl Fn(&mut smil::Animation),
 ) -> Outcome {
     let start = Instant::now();
@@ -95,6 +99,9 @@ pub fn run_with(
         morph_time = start.elapsed().as_secs_f64();
         let tracks = played::read(&svg)?;
         let mut ms = played::measure_tracks(&[&m], &tracks, anim.easing, PER_INTERVAL)?;
+        if !with_model {
+            return Ok(ms.remove(0));
+        }
         let ts: Vec<f64> = tracks[0]
             .instants(PER_INTERVAL)
             .iter()

@@ -35,6 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seed: u64 = value("--seed").map_or(Ok(1), |v| v.parse())?;
     let list = args.iter().any(|a| a == "--list");
     let even = args.iter().any(|a| a == "--even");
+    let model = args.iter().any(|a| a == "--model");
     let keyframes: Option<usize> = value("--keyframes").map(|v| v.parse()).transpose()?;
     let method: svgmorph::Method =
         value("--method").map_or(Ok(Default::default()), |v| v.parse())?;
@@ -77,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .par_iter()
         .with_max_len(1)
         .map(|(a, b)| {
-            sweep::run_with(a, b, &options, |anim| {
+            sweep::run_with(a, b, &options, model, |anim| {
                 if let Some(k) = keyframes {
                     anim.keyframes = k;
                 }
@@ -87,7 +88,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
         })
         .collect();
-    report(&outcomes, list, args.iter().any(|a| a == "--model"));
+    report(&outcomes, list, model);
     Ok(())
 }
 
