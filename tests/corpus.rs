@@ -4,6 +4,7 @@
 
 mod common;
 
+use rayon::prelude::*;
 use svgmorph::geometry::{rectangle, Point, Region, Ring};
 use svgmorph::quality::{frames_at, summarize};
 use svgmorph::{key_times, Easing};
@@ -266,29 +267,46 @@ fn every_ordered_pair_of_the_font_awesome_icons_morphs() {
     // structure, or fails with a one-line message; all of them morph now. Half way, at most
     // one pair (both ways) crosses itself: the hand pointing up and the star, where a grown
     // part's front meets a finger of core round which its depth paths run on either side.
-    let mut crossing: Vec<String> = Vec::new();
     let files = common::files::svg_files(&corpus("fontawesome"));
     let name =
         |p: &std::path::Path| format!("fontawesome/{}", p.file_name().unwrap().to_string_lossy());
+    let pairs: Vec<(String, String)> = files
+        .iter()
+        .flat_map(|a| {
+            files
+                .iter()
+                .filter(move |b| *b != a)
+                .map(move |b| (name(a), name(b)))
+        })
+        .collect();
+    // Each pair: whether it crosses itself half way, or the message it was refused with.
+    let outcomes: Vec<(String, Result<bool, String>)> = pairs
+        .par_iter()
+        .with_max_len(1)
+        .map(|(a, b)| {
+            let pair = format!("{a} -> {b}");
+            let outcome = morph_files(a, b).map_err(|e| e.to_string()).map(|m| {
+                let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
+                assert!(s.constant_structure, "{pair}");
+                assert!(s.start_error < 0.01 && s.end_error < 0.01, "{pair}: {s:?}");
+                s.self_intersecting > 0
+            });
+            (pair, outcome)
+        })
+        .collect();
     let (mut morphed, mut refused) = (0, 0);
-    for a in &files {
-        for b in files.iter().filter(|b| *b != a) {
-            match morph_files(&name(a), &name(b)) {
-                Ok(m) => {
-                    let s = summarize(&m, &frames_at(&m, &[0.0, 0.5, 1.0]));
-                    let pair = format!("{} -> {}", name(a), name(b));
-                    assert!(s.constant_structure, "{pair}");
-                    assert!(s.start_error < 0.01 && s.end_error < 0.01, "{pair}: {s:?}");
-                    if s.self_intersecting > 0 {
-                        crossing.push(pair);
-                    }
-                    morphed += 1;
+    let mut crossing: Vec<&str> = Vec::new();
+    for (pair, outcome) in &outcomes {
+        match outcome {
+            Ok(crosses) => {
+                if *crosses {
+                    crossing.push(pair);
                 }
-                Err(e) => {
-                    let msg = e.to_string();
-                    assert!(!msg.is_empty() && !msg.contains('\n'), "{msg:?}");
-                    refused += 1;
-                }
+                morphed += 1;
+            }
+            Err(msg) => {
+                assert!(!msg.is_empty() && !msg.contains('\n'), "{msg:?}");
+                refused += 1;
             }
         }
     }

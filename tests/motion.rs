@@ -6,6 +6,7 @@
 mod common;
 
 use common::motion::{as_region, copy_of, end_errors, iou, worst_played_iou};
+use rayon::prelude::*;
 use svgmorph::output::smil::Animation;
 use svgmorph::quality::played;
 use svgmorph::{Motion, Options, Scene};
@@ -55,14 +56,23 @@ fn transforms(c: f64) -> Vec<String> {
 
 #[test]
 fn similar_copies_are_carried_there() {
-    let mut worst: (f64, String) = (1.0, String::new());
-    for icon in ICONS {
-        let source = std::fs::read_to_string(common::corpus().join(icon)).unwrap();
-        let scene0 = Scene::from_svg(&source, &source).unwrap();
-        let c = 0.5 * scene0.view_box.height();
-        for transform in transforms(c) {
+    let cases: Vec<(&str, String)> = ICONS
+        .iter()
+        .flat_map(|&icon| {
+            let source = std::fs::read_to_string(common::corpus().join(icon)).unwrap();
+            let scene0 = Scene::from_svg(&source, &source).unwrap();
+            let c = 0.5 * scene0.view_box.height();
+            transforms(c).into_iter().map(move |t| (icon, t))
+        })
+        .collect();
+    // The lowest IoU as played of each copy, with where it is.
+    let worsts: Vec<(f64, String)> = cases
+        .par_iter()
+        .with_max_len(1)
+        .map(|(icon, transform)| {
+            let source = std::fs::read_to_string(common::corpus().join(icon)).unwrap();
             let name = format!("{icon} -> {transform}");
-            let copy = copy_of(&source, &transform).unwrap();
+            let copy = copy_of(&source, transform).unwrap();
             let scene = Scene::from_svg(&source, &copy).unwrap();
             let morphed = scene.morph(&Options::default()).unwrap();
             let (morph, _) = &morphed.layers[0];
@@ -84,11 +94,13 @@ fn similar_copies_are_carried_there() {
             let anim = Animation::default_for(scene.view_box);
             let tracks = played::read(&morphed.to_smil(&anim)).unwrap();
             let (v, x) = worst_played_iou(morph, &tracks[0], anim.easing, 4);
-            if v < worst.0 {
-                worst = (v, format!("{name} at x = {x:.3}"));
-            }
-        }
-    }
+            (v, format!("{name} at x = {x:.3}"))
+        })
+        .collect();
+    let worst = worsts
+        .into_iter()
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap();
     eprintln!(
         "worst intersection over union with the carried source: {:.4} ({})",
         worst.0, worst.1
