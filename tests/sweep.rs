@@ -303,3 +303,15 @@ fn a_vertex_passes_each_corner_of_its_path_as_the_front_reaches_it() {
     let m = played_icons("ionicons/radio.svg", "heroicons/map.svg");
     assert!(m.max_fold <= 0.001, "fold {}", m.max_fold);
 }
+
+#[test]
+fn a_straight_line_that_would_bare_the_core_gets_keyframes_past_the_budget() {
+    // Ionicons' closed-captioning badge into its open lock: the budget of keyframes went where
+    // vertices stray farthest, and one interval of the first, even ones was left whose straight
+    // line cut 8 % off the core (covered 0.922 as played, 0.998 in the morph). Past the budget,
+    // a line that covers a core less than the morph does gets keyframes too.
+    plays_clean(
+        "ionicons/logo-closed-captioning.svg",
+        "ionicons/lock-open.svg",
+    );
+}

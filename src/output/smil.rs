@@ -53,7 +53,7 @@ pub enum Placement {
     /// keyframes strays farthest from the morph (each at the middle of its interval), while
     /// it strays by more than the precision; where the morph jumps, two keyframes at one
     /// instant; then up to as many again where a straight line would still cross an outline
-    /// ([`keyframes`]).
+    /// or bare a core ([`keyframes`]).
     #[default]
     Adaptive,
     /// All of them evenly in wall-clock time.
@@ -263,7 +263,8 @@ pub struct Keyframes {
 /// precision. Where paths bend (round the core, along a curled part) that is where the
 /// straight lines would cut across the core. Once `n` are placed, up to `n` more go to
 /// intervals whose straight line crosses an outline where the morph does not (a front
-/// sliding along a bent neighbour cuts its corners), farthest straying first. One shorter
+/// sliding along a bent neighbour cuts its corners), or half way covers less of a core than
+/// the morph does by 0.3 % of it, farthest straying first. One shorter
 /// than a display frame at 60 frames a second that still crosses becomes a step (two
 /// keyframes at its middle, copies of its ends), which a player shows as at most one frame
 /// of the one and then the other.
@@ -285,10 +286,12 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
     let decimals = anim
         .decimals
         .unwrap_or_else(|| super::decimals_for(view_box));
+    let cores = Cores::of(morphs, anim.easing);
     let mut placer = Adaptive {
         at: &at,
         tol: super::rounding_error(decimals),
         pts: times.into_iter().zip(frames).collect(),
+        cores: None,
     };
     let mut intervals: Vec<Interval> = (0..placer.pts.len() - 1)
         .collect::<Vec<_>>()
@@ -299,11 +302,20 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
     let cap = 2 * n;
     while placer.pts.len() < cap {
         let open = placer.pts.len() < n;
+        if !open && placer.cores.is_none() {
+            // Past the budget, intervals whose straight line bares the core are found too.
+            placer.cores = Some(&cores);
+            intervals.par_iter_mut().for_each(|iv| {
+                iv.bares = placer.bares(iv);
+            });
+        }
         let Some((worst, _)) = intervals
             .iter()
             .enumerate()
             .filter(|(_, iv)| {
-                iv.stray > placer.tol && iv.x1 - iv.x0 > MIN_INTERVAL && (open || iv.crosses)
+                iv.stray > placer.tol
+                    && iv.x1 - iv.x0 > MIN_INTERVAL
+                    && (open || iv.crosses || iv.bares)
             })
             .max_by(|a, b| a.1.stray.total_cmp(&b.1.stray))
         else {
@@ -314,7 +326,7 @@ pub fn keyframes(morphs: &[&Morph], view_box: Rect, anim: &Animation) -> Keyfram
         // a frame: where its straight line would still cross, the animation steps there
         // instead (holds the first keyframe, then shows the second), which no one sees as
         // motion and which never crosses.
-        let most = if iv.crosses { cap } else { n };
+        let most = if iv.crosses || iv.bares { cap } else { n };
         if iv.crosses && (iv.x1 - iv.x0) * anim.duration < DISPLAY_FRAME {
             if placer.pts.len() + 2 > most {
                 break;
@@ -343,14 +355,73 @@ struct Interval {
     mid: Frame,
     stray: f64,
     crosses: bool,
+    /// Whether the straight line half way covers less of a core than the morph does
+    /// ([`BARE_SHARE`]); found only once the budget is placed.
+    bares: bool,
 }
 
-/// Adaptive placement under way: the morph at an instant, the rounding error, and the
-/// keyframes placed so far (in the order placed).
+/// A straight line between keyframes that covers this share of a core less than the morph
+/// does half way bares it: such an interval gets keyframes past the budget.
+const BARE_SHARE: f64 = 0.003;
+
+/// The core of every layer (after its motion is undone), with its area, and the easing that
+/// turns wall time into morph time: what a frame is checked against for a bare core.
+struct Cores<'a> {
+    morphs: &'a [&'a Morph],
+    areas: Vec<f64>,
+    easing: Easing,
+}
+
+impl<'a> Cores<'a> {
+    fn of(morphs: &'a [&'a Morph], easing: Easing) -> Cores<'a> {
+        let areas = morphs
+            .iter()
+            .map(|m| crate::geometry::region_area(&m.overlap.core))
+            .collect();
+        Cores {
+            morphs,
+            areas,
+            easing,
+        }
+    }
+
+    /// The share of its core layer `layer`'s `rings`, shown at wall time `x`, cover (1 for a
+    /// layer without a core).
+    fn covered(&self, layer: usize, x: f64, rings: &[Ring]) -> f64 {
+        use i_overlay::core::overlay_rule::OverlayRule;
+        let (m, area) = (self.morphs[layer], self.areas[layer]);
+        if area <= 0.0 {
+            return 1.0;
+        }
+        let region: crate::geometry::Region = rings.iter().map(|r| vec![r.clone()]).collect();
+        let here = m.unmoved(self.easing.apply(x), &region);
+        crate::geometry::boolean_area(&here, &m.overlap.core, OverlayRule::Intersect) / area
+    }
+}
+
+/// About the area between two outlines with vertices in one-to-one correspondence: each edge
+/// sweeps its mean length times the mean distance its ends lie apart.
+fn between(a: &[Ring], b: &[Ring]) -> f64 {
+    let mut sum = 0.0;
+    for (ra, rb) in a.iter().zip(b) {
+        let n = ra.len().min(rb.len());
+        for i in 0..n {
+            let j = (i + 1) % n;
+            let apart = 0.5 * (ra[i].distance(rb[i]) + ra[j].distance(rb[j]));
+            sum += apart * 0.5 * (ra[i].distance(ra[j]) + rb[i].distance(rb[j]));
+        }
+    }
+    sum
+}
+
+/// Adaptive placement under way: the morph at an instant, the rounding error, the
+/// keyframes placed so far (in the order placed), and the cores once lines are checked for
+/// baring them.
 struct Adaptive<'a, F> {
     at: &'a F,
     tol: f64,
     pts: Vec<(f64, Frame)>,
+    cores: Option<&'a Cores<'a>>,
 }
 
 impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
@@ -362,7 +433,7 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
         // A straight line that crosses an outline where the morph does not (a front sliding
         // along a bent neighbour cuts its corners) gets keyframes past the budget.
         let crosses = stray > self.tol && played_crosses(a, b, &mid, self.tol);
-        Interval {
+        let mut iv = Interval {
             x0,
             x1,
             f0,
@@ -370,7 +441,39 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
             mid,
             stray,
             crosses,
+            bares: false,
+        };
+        iv.bares = self.bares(&iv);
+        iv
+    }
+
+    /// Whether the straight line of `iv` half way covers a core less than the morph does by
+    /// more than [`BARE_SHARE`] (false before the cores are checked).
+    fn bares(&self, iv: &Interval) -> bool {
+        let Some(cores) = self.cores else {
+            return false;
+        };
+        // A line that crosses gets keyframes past the budget already.
+        if iv.stray <= self.tol || iv.crosses {
+            return false;
         }
+        let (a, b) = (&self.pts[iv.f0].1, &self.pts[iv.f1].1);
+        let xm = 0.5 * (iv.x0 + iv.x1);
+        (0..a.len()).any(|layer| {
+            let line: Vec<Ring> = a[layer]
+                .iter()
+                .zip(&b[layer])
+                .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, 0.5)).collect())
+                .collect();
+            let mid = &iv.mid[layer];
+            // The line can uncover no more of the core than lies between it and the morph.
+            if between(&line, mid) < BARE_SHARE * cores.areas[layer] {
+                return false;
+            }
+            let played = cores.covered(layer, xm, &line);
+            played < 1.0 - BARE_SHARE
+                && played < cores.covered(layer, xm, mid).min(1.0) - BARE_SHARE
+        })
     }
 
     /// Makes `iv` a step: two keyframes at its middle, the first a copy of its first
