@@ -315,3 +315,17 @@ fn a_straight_line_that_would_bare_the_core_gets_keyframes_past_the_budget() {
         "ionicons/lock-open.svg",
     );
 }
+
+#[test]
+fn an_overlay_that_splits_segments_again_and_again_still_finishes() {
+    // Heroicons' cursor with rays into its document with a plus: auto scores Perimeter's
+    // candidate for one part by overlaying its outline, which runs along C_in, with the
+    // part. i_overlay's exact engine at its default precision split those segments round
+    // after round, its memory growing by gigabytes, and the morph never finished (a sweep of
+    // 300 pairs stalled on it). At a precision that widens its snapping faster it finishes,
+    // and the morph plays clean.
+    plays_clean(
+        "heroicons/cursor-arrow-rays.svg",
+        "heroicons/document-plus.svg",
+    );
+}

@@ -6,7 +6,7 @@ use super::{region_from_xy, region_to_xy, Region};
 use i_overlay::core::extract::BooleanExtractionBuffer;
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::core::solver::Solver;
+use i_overlay::core::solver::{Precision, Solver};
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 
 /// Applies one boolean operation to two regions (used by the quality measures).
@@ -67,7 +67,21 @@ pub(crate) fn boolean_areas<const N: usize>(
         without_duplicates(region_to_xy(a), eps),
         without_duplicates(region_to_xy(b), eps),
     );
-    let mut ov = overlay_of(&a, &b);
+    // Where segments must be split again and again (a candidate's outline running along
+    // C_in, as Heroicons `cursor-arrow-rays` -> `document-plus`'s Perimeter did), the default
+    // precision widens its snapping radius one step a round and did not finish in minutes;
+    // two steps a round finishes in a fraction of a second. Overlays that split once are
+    // the same either way.
+    let solver = Solver {
+        precision: Precision::LOW,
+        ..Solver::default()
+    };
+    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
+        &a,
+        &b,
+        OverlayOptions::default(),
+        solver,
+    );
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];
     };
