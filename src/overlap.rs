@@ -13,7 +13,6 @@ use i_overlay::core::extract::BooleanExtractionBuffer;
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay::ShapeType;
 use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::i_float::adapter::FloatPointAdapter;
 use kurbo::Vec2;
@@ -136,9 +135,14 @@ pub(crate) fn overlap_with_core(
     let adapter = FloatPointAdapter::<[f64; 2], i64>::with_iter_conservative(points.clone());
     let overlay = |subj: &Vec<Vec<Vec<[f64; 2]>>>, clip: &Vec<Vec<Vec<[f64; 2]>>>| {
         let n = subj.iter().chain(clip).flatten().map(Vec::len).sum();
-        FloatOverlay::new_custom(adapter.clone(), options(), Solver::default(), n)
-            .unsafe_add_source(subj, ShapeType::Subject)
-            .unsafe_add_source(clip, ShapeType::Clip)
+        FloatOverlay::new_custom(
+            adapter.clone(),
+            options(),
+            crate::geometry::boolean::solver(),
+            n,
+        )
+        .unsafe_add_source(subj, ShapeType::Subject)
+        .unsafe_add_source(clip, ShapeType::Clip)
     };
     let mut ov = overlay(&a, &b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {

@@ -19,14 +19,28 @@ fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
     overlay_of(&region_to_xy(a), &region_to_xy(b))
 }
 
-/// The overlay of two regions given as i_overlay's nested arrays, default options.
+/// The overlay of two regions given as i_overlay's nested arrays, default options and
+/// [`solver`].
 fn overlay_of(a: &XyRegion, b: &XyRegion) -> FloatOverlay<[f64; 2], i64> {
     FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
         a,
         b,
         OverlayOptions::default(),
-        Solver::default(),
+        solver(),
     )
+}
+
+/// How every overlay splits segments where they cross: i_overlay's default, but widening its
+/// snapping radius three steps a round (`Precision::LOW`) instead of one. Where segments must
+/// be split again and again (an outline running along another, as auto's Perimeter candidate
+/// along C_in for Heroicons `cursor-arrow-rays` -> `document-plus`), the default did not
+/// finish in minutes, its memory growing by gigabytes; this finishes in milliseconds. An
+/// overlay that splits once is the same either way.
+pub(crate) fn solver() -> Solver {
+    Solver {
+        precision: Precision::LOW,
+        ..Solver::default()
+    }
 }
 
 /// A region as i_overlay's nested arrays: shapes, their rings, their points.
@@ -67,21 +81,7 @@ pub(crate) fn boolean_areas<const N: usize>(
         without_duplicates(region_to_xy(a), eps),
         without_duplicates(region_to_xy(b), eps),
     );
-    // Where segments must be split again and again (a candidate's outline running along
-    // C_in, as Heroicons `cursor-arrow-rays` -> `document-plus`'s Perimeter did), the default
-    // precision widens its snapping radius one step a round and did not finish in minutes;
-    // two steps a round finishes in a fraction of a second. Overlays that split once are
-    // the same either way.
-    let solver = Solver {
-        precision: Precision::LOW,
-        ..Solver::default()
-    };
-    let mut ov = FloatOverlay::<[f64; 2], i64>::from_subj_and_clip_custom(
-        &a,
-        &b,
-        OverlayOptions::default(),
-        solver,
-    );
+    let mut ov = overlay_of(&a, &b);
     let Some(graph) = ov.build_graph_view(FillRule::NonZero) else {
         return [0.0; N];
     };
