@@ -95,6 +95,16 @@ fn near_duplicate_pair() -> Option<(Region, Region)> {
     )
 }
 
+/// Heroicons' cursor-arrow-rays into its document-plus: auto's scoring of a Perimeter
+/// candidate whose outline runs along C_in, where i_overlay's default precision split segments
+/// round after round (several seconds an overlay, the whole morph minutes).
+fn along_c_in_pair() -> Option<(Region, Region)> {
+    file_pair(
+        "tests/corpus/icons/heroicons/cursor-arrow-rays.svg",
+        "tests/corpus/icons/heroicons/document-plus.svg",
+    )
+}
+
 fn options(points: usize) -> Options {
     Options::default().with_density(Density::Points(points))
 }
@@ -136,6 +146,12 @@ fn whole_morph(c: &mut Criterion) {
     if let Some((a, b)) = near_duplicate_pair() {
         g.bench_function(
             "heart-half -> cursor-arrow-rays (default density)",
+            |bench| bench.iter(|| Morph::new(&a, &b, &Options::default()).unwrap()),
+        );
+    }
+    if let Some((a, b)) = along_c_in_pair() {
+        g.bench_function(
+            "cursor-arrow-rays -> document-plus (default density)",
             |bench| bench.iter(|| Morph::new(&a, &b, &Options::default()).unwrap()),
         );
     }

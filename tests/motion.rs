@@ -56,24 +56,27 @@ fn transforms(c: f64) -> Vec<String> {
 
 #[test]
 fn similar_copies_are_carried_there() {
-    let cases: Vec<(&str, String)> = ICONS
+    // Each icon's file, with every transform of it.
+    let cases: Vec<(&str, std::sync::Arc<String>, String)> = ICONS
         .iter()
         .flat_map(|&icon| {
-            let source = std::fs::read_to_string(common::corpus().join(icon)).unwrap();
+            let source =
+                std::sync::Arc::new(std::fs::read_to_string(common::corpus().join(icon)).unwrap());
             let scene0 = Scene::from_svg(&source, &source).unwrap();
             let c = 0.5 * scene0.view_box.height();
-            transforms(c).into_iter().map(move |t| (icon, t))
+            transforms(c)
+                .into_iter()
+                .map(move |t| (icon, std::sync::Arc::clone(&source), t))
         })
         .collect();
     // The lowest IoU as played of each copy, with where it is.
     let worsts: Vec<(f64, String)> = cases
         .par_iter()
         .with_max_len(1)
-        .map(|(icon, transform)| {
-            let source = std::fs::read_to_string(common::corpus().join(icon)).unwrap();
+        .map(|(icon, source, transform)| {
             let name = format!("{icon} -> {transform}");
-            let copy = copy_of(&source, transform).unwrap();
-            let scene = Scene::from_svg(&source, &copy).unwrap();
+            let copy = copy_of(source, transform).unwrap();
+            let scene = Scene::from_svg(source, &copy).unwrap();
             let morphed = scene.morph(&Options::default()).unwrap();
             let (morph, _) = &morphed.layers[0];
             match morph.motion() {

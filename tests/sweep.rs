@@ -321,9 +321,10 @@ fn an_overlay_that_splits_segments_again_and_again_still_finishes() {
     // Heroicons' cursor with rays into its document with a plus: auto scores Perimeter's
     // candidate for one part by overlaying its outline, which runs along C_in, with the
     // part. i_overlay's exact engine at its default precision split those segments round
-    // after round, its memory growing by gigabytes, and the morph never finished (a sweep of
-    // 300 pairs stalled on it). At a precision that widens its snapping faster it finishes,
-    // and the morph plays clean.
+    // after round (9 s an overlay), its memory growing by gigabytes, and the morph did not
+    // finish in minutes (a sweep of 300 pairs stalled on it). At a precision that widens its
+    // snapping faster it takes under a second (the bench `morph/cursor-arrow-rays ->
+    // document-plus`), and the morph plays clean.
     plays_clean(
         "heroicons/cursor-arrow-rays.svg",
         "heroicons/document-plus.svg",

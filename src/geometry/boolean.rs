@@ -33,9 +33,9 @@ fn overlay_of(a: &XyRegion, b: &XyRegion) -> FloatOverlay<[f64; 2], i64> {
 /// How every overlay splits segments where they cross: i_overlay's default, but widening its
 /// snapping radius three steps a round (`Precision::LOW`) instead of one. Where segments must
 /// be split again and again (an outline running along another, as auto's Perimeter candidate
-/// along C_in for Heroicons `cursor-arrow-rays` -> `document-plus`), the default did not
-/// finish in minutes, its memory growing by gigabytes; this finishes in milliseconds. An
-/// overlay that splits once is the same either way.
+/// along C_in for Heroicons `cursor-arrow-rays` -> `document-plus`), the default took
+/// seconds an overlay and that morph minutes, its memory growing by gigabytes; this takes
+/// milliseconds. An overlay that splits once is the same either way.
 pub(crate) fn solver() -> Solver {
     Solver {
         precision: Precision::LOW,
@@ -131,6 +131,58 @@ pub fn boolean_area(a: &Region, b: &Region, rule: OverlayRule) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The two rings of `tests/data/overlay-along-c-in.txt`.
+    fn along_c_in() -> (Region, Region) {
+        let text = include_str!("../../tests/data/overlay-along-c-in.txt");
+        let mut rings = text.lines().filter(|l| !l.starts_with('#')).map(|l| {
+            let ring: super::super::Ring = l
+                .split_whitespace()
+                .map(|xy| {
+                    let (x, y) = xy.split_once(',').unwrap();
+                    super::super::Point::new(x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            vec![vec![ring]]
+        });
+        (rings.next().unwrap(), rings.next().unwrap())
+    }
+
+    #[test]
+    fn the_faster_widening_snapping_keeps_the_areas() {
+        // Two rings auto scored for Heroicons `cursor-arrow-rays` -> `document-plus`, an
+        // outline running along another, where the default precision split segments round
+        // after round (9 s an overlay). [`solver`] widens the snapping faster: the areas it
+        // finds agree with i_overlay's 32-bit engine, whichever way the zero-length edges are
+        // taken (`boolean` keeps them, `boolean_areas` drops them).
+        let (a, b) = along_c_in();
+        let coarse = |rule| {
+            let r = FloatOverlay::<[f64; 2], i32>::from_subj_and_clip_custom(
+                &region_to_xy(&a),
+                &region_to_xy(&b),
+                OverlayOptions::default(),
+                Solver::default(),
+            )
+            .overlay(rule, FillRule::NonZero);
+            region_area(&region_from_xy(r))
+        };
+        let whole = region_area(&a).abs();
+        let rules = [OverlayRule::Difference, OverlayRule::Intersect];
+        let both = boolean_areas(&a, &b, rules);
+        for (rule, got) in rules.into_iter().zip(both) {
+            let want = coarse(rule);
+            assert!(
+                (got - want).abs() <= 1e-6 * whole,
+                "{rule:?}: {got} against {want}"
+            );
+            let one = boolean_area(&a, &b, rule);
+            assert!(
+                (one - want).abs() <= 1e-6 * whole,
+                "{rule:?}: {one} against {want}"
+            );
+        }
+        assert!(both[1] > 0.5 * whole, "{} of {whole}", both[1]);
+    }
 
     #[test]
     fn winding_areas_split_by_the_sign_of_the_winding() {

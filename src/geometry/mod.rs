@@ -32,6 +32,15 @@ pub type Ring = Vec<Point>;
 /// A region: a list of shapes, each an outer ring followed by its holes (i_overlay's layout).
 pub type Region = Vec<Vec<Ring>>;
 
+/// Rings with vertices in one-to-one correspondence, every vertex the share `s` of the way
+/// from its place in `a` to its place in `b`: what a player draws between two keyframes.
+pub(crate) fn lerp_rings(a: &[Ring], b: &[Ring], s: f64) -> Vec<Ring> {
+    a.iter()
+        .zip(b)
+        .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
+        .collect()
+}
+
 /// An axis-aligned rectangle as a region (handy for tests and examples).
 pub fn rectangle(x0: f64, y0: f64, x1: f64, y1: f64) -> Region {
     vec![vec![vec![

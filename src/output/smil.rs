@@ -1,7 +1,7 @@
 //! The animated SVG: one `<path>` per output shape with SMIL `<animate>` keyframes.
 
 use super::{number, path_data};
-use crate::geometry::Ring;
+use crate::geometry::{lerp_rings, Ring};
 use crate::input::Paint;
 use crate::timeline::{key_times, Easing};
 use crate::Morph;
@@ -460,11 +460,7 @@ impl<F: Fn(f64) -> Frame + Sync> Adaptive<'_, F> {
         let (a, b) = (&self.pts[iv.f0].1, &self.pts[iv.f1].1);
         let xm = 0.5 * (iv.x0 + iv.x1);
         (0..a.len()).any(|layer| {
-            let line: Vec<Ring> = a[layer]
-                .iter()
-                .zip(&b[layer])
-                .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, 0.5)).collect())
-                .collect();
+            let line = lerp_rings(&a[layer], &b[layer], 0.5);
             let mid = &iv.mid[layer];
             // The line can uncover no more of the core than lies between it and the morph.
             if between(&line, mid) < BARE_SHARE * cores.areas[layer] {
@@ -539,12 +535,7 @@ fn played_crosses(a: &[Vec<Ring>], b: &[Vec<Ring>], m: &[Vec<Ring>], depth: f64)
         // The morph's own crossings are counted only where a line has some (most have none).
         let mut own = None;
         [0.5, 0.25, 0.75].iter().any(|&s| {
-            let line: Vec<Ring> = la
-                .iter()
-                .zip(lb)
-                .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
-                .collect();
-            let here = deep(&line);
+            let here = deep(&lerp_rings(la, lb, s));
             here > 0 && here > *own.get_or_insert_with(|| deep(lm))
         })
     })

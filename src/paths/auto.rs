@@ -168,6 +168,33 @@ fn candidates<'a>(
     }
 }
 
+/// The morph time at which a part has made progress `u`: an absorbed part sinks as the morph
+/// goes, a grown one grows out of the core, its paths run from C_out at t = 1 back to C_in.
+fn time_at(kind: PartKind, u: f64) -> f64 {
+    match kind {
+        PartKind::Absorbed => u,
+        PartKind::Grown => 1.0 - u,
+    }
+}
+
+/// C_in's inner vertices from its end back to its start: what closes the moving stretch into
+/// the outline of what is left of the part ([`left_at`]).
+fn c_in_back(part: &Part) -> Vec<Point> {
+    part.c_in[1..part.c_in.len() - 1]
+        .iter()
+        .rev()
+        .copied()
+        .collect()
+}
+
+/// The outline of what is left of the part at progress `u`: its moving stretch, closed back
+/// along C_in (`back`, from [`c_in_back`]).
+fn left_at(paths: &PartPaths, back: &[Point], u: f64) -> Vec<Point> {
+    let mut ring = paths.section_at(time_at(paths.kind, u));
+    ring.extend(back);
+    ring
+}
+
 /// Fold, as a share of the part's area, above which Depth timed by length gives way to Depth
 /// timed by the depth it passes where that folds less.
 const FOLDS: f64 = 1e-3;
@@ -175,24 +202,12 @@ const FOLDS: f64 = 1e-3;
 /// The largest fold of the area enclosed by the part's moving stretch and C_in (as a share of
 /// the part's area) at the instants whose crossings count.
 fn part_fold(paths: &PartPaths, part: &Part, instants: &[(f64, bool)]) -> f64 {
-    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
-        .iter()
-        .rev()
-        .copied()
-        .collect();
+    let back = c_in_back(part);
     let area = signed_area(&part_ring(part)).abs().max(1e-300);
     instants
         .iter()
         .filter(|&&(_, counted)| counted)
-        .map(|&(u, _)| {
-            let t = match paths.kind {
-                PartKind::Absorbed => u,
-                PartKind::Grown => 1.0 - u,
-            };
-            let mut ring = paths.section_at(t);
-            ring.extend(&back);
-            fold_area(&[ring]) / area
-        })
+        .map(|&(u, _)| fold_area(&[left_at(paths, &back, u)]) / area)
         .fold(0.0, f64::max)
 }
 
@@ -251,20 +266,8 @@ const FINE_STEP_BACK: f64 = 1e-3;
 /// of the part's area), at [`FINE_INSTANTS`] instants of its progress: the part still there
 /// should only shrink as it sinks (and only grow as it grows).
 fn fine_step_back(paths: &PartPaths, part: &Part) -> f64 {
-    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
-        .iter()
-        .rev()
-        .copied()
-        .collect();
-    let enclosed = |u: f64| {
-        let t = match paths.kind {
-            PartKind::Absorbed => u,
-            PartKind::Grown => 1.0 - u,
-        };
-        let mut ring = paths.section_at(t);
-        ring.extend(&back);
-        signed_area(&ring)
-    };
+    let back = c_in_back(part);
+    let enclosed = |u: f64| signed_area(&left_at(paths, &back, u));
     let full = enclosed(0.0);
     if full == 0.0 {
         return 0.0;
@@ -302,12 +305,14 @@ fn ends_trace_the_part(paths: &PartPaths, part: &Part, area: f64) -> bool {
     [(0.0, &part.c_out), (1.0, &part.c_in)]
         .iter()
         .all(|&(u, chain)| {
-            let t = match paths.kind {
-                PartKind::Absorbed => u,
-                PartKind::Grown => 1.0 - u,
-            };
             let mut ring = chain.clone();
-            ring.extend(paths.section_at(t).iter().rev().skip(1));
+            ring.extend(
+                paths
+                    .section_at(time_at(paths.kind, u))
+                    .iter()
+                    .rev()
+                    .skip(1),
+            );
             signed_area(&ring).abs() <= END_SLACK * area.max(1e-300)
         })
 }
@@ -395,11 +400,7 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[(f64, bool)]
     let outline = part_ring(part);
     let area = signed_area(&outline).abs().max(1e-12);
     let region = vec![vec![thin(&outline)]];
-    let back: Vec<Point> = part.c_in[1..part.c_in.len() - 1]
-        .iter()
-        .rev()
-        .copied()
-        .collect();
+    let back = c_in_back(part);
     // The spacing the part was resampled at, about.
     let spacing = chain_length(&part.c_out) / (part.c_out.len().max(2) - 1) as f64;
     let reach = UNTANGLE_REACH * spacing;
@@ -407,13 +408,8 @@ fn score_at(paths: &PartPaths, part: &Part, bound: f64, instants: &[(f64, bool)]
     let (mut worst_out, mut worst_back) = (0.0f64, 0.0f64);
     let mut last: Option<f64> = None;
     for &(u, counted) in instants {
-        let t = match paths.kind {
-            PartKind::Absorbed => u,
-            PartKind::Grown => 1.0 - u,
-        };
-        let mut ring = paths.section_at(t);
-        let moving = ring.len();
-        ring.extend(&back);
+        let mut ring = left_at(paths, &back, u);
+        let moving = ring.len() - back.len();
         // As the morph draws it: hairline crossings untangled (see `untangle`), the moving
         // stretch's vertices free to move, v_I0, v_I1 and C_in fixed.
         let fixed: Vec<bool> = (0..ring.len())

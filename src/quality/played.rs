@@ -31,11 +31,7 @@ impl Track {
         if s == 0.0 || i + 1 >= self.keyframes.len() {
             return self.keyframes[i].clone();
         }
-        let (a, b) = (&self.keyframes[i], &self.keyframes[i + 1]);
-        a.iter()
-            .zip(b)
-            .map(|(ra, rb)| ra.iter().zip(rb).map(|(&p, &q)| p.lerp(q, s)).collect())
-            .collect()
+        crate::geometry::lerp_rings(&self.keyframes[i], &self.keyframes[i + 1], s)
     }
 
     /// The keyframe interval holding `x`, and how far into it `x` is (0 to 1).
