@@ -152,9 +152,9 @@ pub(crate) fn overlap_with_core(
     let core = graph.extract_shapes(OverlayRule::Intersect, &mut buf);
     let mut get = |rule| region_from_xy(graph.extract_shapes(rule, &mut buf));
     let all = Overlap {
-        core: region_from_xy(core.clone()),
-        absorbed: get(OverlayRule::Difference),
-        grown: get(OverlayRule::InverseDifference),
+        core: without_repeats(region_from_xy(core.clone())),
+        absorbed: without_repeats(get(OverlayRule::Difference)),
+        grown: without_repeats(get(OverlayRule::InverseDifference)),
     };
     let k = match choice {
         CoreChoice::All => return Ok(all),
@@ -203,6 +203,20 @@ pub(crate) fn overlap_with_core(
         absorbed,
         grown,
     })
+}
+
+/// `region` with every vertex equal to the one before it left out: an edge of no length
+/// (which the overlay can give where two input points round to one) would be an edge of the
+/// core and of a part at once with no direction, and the part's C_out could then be walked
+/// the wrong way round, along its C_in.
+fn without_repeats(mut region: crate::geometry::Region) -> crate::geometry::Region {
+    for ring in region.iter_mut().flatten() {
+        ring.dedup();
+        while ring.len() > 1 && ring.first() == ring.last() {
+            ring.pop();
+        }
+    }
+    region
 }
 
 /// Removes the vertices where a ring turns straight back along itself (a spike of no width),

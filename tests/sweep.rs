@@ -330,3 +330,25 @@ fn an_overlay_that_splits_segments_again_and_again_still_finishes() {
         "heroicons/document-plus.svg",
     );
 }
+
+#[test]
+fn an_overlap_that_repeats_a_vertex_still_cuts_each_part_right() {
+    // Ionicons' markdown logo into Tabler's rounded square round a G: the overlay gave the core
+    // and a part of A − B one vertex twice over (an edge of no length, where the M's diagonal
+    // meets the G's inner arc), and the part's C_out was walked from the wrong copy, back along
+    // its C_in: a part of no area, the source off by 1.4 %, refused.
+    let m = played_icons(
+        "ionicons/logo-markdown.svg",
+        "tabler/square-rounded-letter-g.svg",
+    );
+    assert!(
+        m.start_error.max(m.end_error) < 0.005,
+        "ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+    plays_clean(
+        "ionicons/logo-markdown.svg",
+        "tabler/square-rounded-letter-g.svg",
+    );
+}
