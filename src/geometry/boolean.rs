@@ -14,6 +14,33 @@ pub fn boolean(a: &Region, b: &Region, rule: OverlayRule) -> Region {
     region_from_xy(plain_overlay(a, b).overlay(rule, FillRule::NonZero))
 }
 
+/// The region filled by `region`'s rings (nonzero winding), resolved on a grid of `cell`: every
+/// coordinate is rounded to it before the overlay, so outlines that run closer than about a
+/// cell apart are one outline there. Without a grid (`cell` not positive, or too fine for the
+/// integer engine) it is [`boolean`] with no clip.
+pub(crate) fn filled_on_grid(region: &Region, cell: f64) -> Region {
+    use i_overlay::core::overlay::ShapeType;
+    use i_overlay::i_float::adapter::FloatPointAdapter;
+    use i_overlay::i_float::float::rect::FloatRect;
+    let xy = region_to_xy(region);
+    let adapter = (cell > 0.0)
+        .then(|| {
+            FloatRect::with_iter(xy.iter().flatten().flatten())
+                .ok()
+                .flatten()
+        })
+        .flatten()
+        .and_then(|rect| FloatPointAdapter::<[f64; 2], i64>::try_with_scale(rect, 1.0 / cell).ok());
+    let Some(adapter) = adapter else {
+        return boolean(region, &Region::new(), OverlayRule::Subject);
+    };
+    let n = xy.iter().flatten().map(Vec::len).sum();
+    let shapes = FloatOverlay::new_custom(adapter, OverlayOptions::default(), solver(), n)
+        .unsafe_add_source(&xy, ShapeType::Subject)
+        .overlay(OverlayRule::Subject, FillRule::NonZero);
+    region_from_xy(shapes)
+}
+
 /// An overlay of two regions with i_overlay's default options (output simplified).
 fn plain_overlay(a: &Region, b: &Region) -> FloatOverlay<[f64; 2], i64> {
     overlay_of(&region_to_xy(a), &region_to_xy(b))

@@ -9,7 +9,7 @@ pub mod played;
 
 pub use crate::geometry::crossing_depth;
 
-use crate::geometry::boolean::{boolean, boolean_area};
+use crate::geometry::boolean::{boolean, boolean_area, filled_on_grid};
 use crate::geometry::polygon::{bbox, crossing_pairs, region_area, ring_length, signed_area};
 use crate::geometry::{Region, Ring};
 use crate::Morph;
@@ -57,12 +57,15 @@ fn as_region(rings: &[Ring]) -> Region {
 /// Rings of the outline thinner than 10⁻⁵ of the drawing's diagonal on average (twice the
 /// area over the length) draw nothing and count for nothing either: the overlay
 /// leaves such rings of no area where two rings share an edge split at different points.
+/// The outline is resolved on a grid of 10⁻⁶ of the diagonal (`OUTLINE_GRID`), so rings
+/// that run along each other closer than that share an outline there.
 pub fn drawn_perimeter(region: &Region) -> f64 {
     let Some(bb) = bbox(region.iter().flatten().flatten()) else {
         return 0.0;
     };
-    let width = UNSEEN_WIDTH * bb.width().hypot(bb.height());
-    boolean(region, &Region::new(), OverlayRule::Subject)
+    let diag = bb.width().hypot(bb.height());
+    let width = UNSEEN_WIDTH * diag;
+    filled_on_grid(region, OUTLINE_GRID * diag)
         .iter()
         .flatten()
         .map(|ring| (ring_length(ring), signed_area(ring).abs()))
@@ -70,6 +73,13 @@ pub fn drawn_perimeter(region: &Region) -> f64 {
         .map(|(length, _)| length)
         .sum()
 }
+
+/// The grid, as a share of the drawing's diagonal, the outline is resolved on: a hundredth of
+/// the precision coordinates are written at ([`crate::output::PRECISION`]). Two rings that run
+/// along each other closer than that (pieces of a part side by side, their shared edge split
+/// at other points and rounded apart by 10⁻⁷ of the diagonal) are one outline there, as they
+/// are to the eye and to a renderer, instead of two each counted along the whole stretch.
+const OUTLINE_GRID: f64 = 1e-6;
 
 /// Mean width, as a share of the drawing's diagonal, under which an outline ring is unseen
 /// (a hundredth of a pixel at 1,000 pixels).
@@ -315,25 +325,38 @@ mod tests {
 
     #[test]
     fn the_drawn_perimeter_is_the_outline_of_what_is_filled() {
+        // Lengths agree to the outline grid's rounding (10⁻⁶ of the diagonal a coordinate).
+        let near = |region: &Region, want: f64| {
+            let got = drawn_perimeter(region);
+            assert!((got - want).abs() < 1e-4, "{got} against {want}");
+        };
         // Two squares side by side, each its own ring: the edge they share is no outline.
-        let two = vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.0, 0.0, 2.0)]];
-        assert!((drawn_perimeter(&two) - 12.0).abs() < 1e-6);
+        near(
+            &vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.0, 0.0, 2.0)]],
+            12.0,
+        );
         // The same edge split at other points on the two sides.
         let mut right = square(2.0, 0.0, 2.0);
         right.push(Point::new(2.0, 1.3));
         let mut left = square(0.0, 0.0, 2.0);
         left.insert(2, Point::new(2.0, 0.4));
-        assert!((drawn_perimeter(&vec![vec![left], vec![right]]) - 12.0).abs() < 1e-6);
+        near(&vec![vec![left.clone()], vec![right]], 12.0);
+        // And with the right square's side a hair (10⁻⁹) off the left's: still no outline.
+        let mut right = square(2.0 + 1e-9, 0.0, 2.0);
+        right.push(Point::new(2.0 + 1e-9, 1.3));
+        near(&vec![vec![left], vec![right]], 12.0);
         // A part lying flat on the square (out and back along a line) draws nothing.
         let mut flat = square(0.0, 0.0, 2.0);
         flat.splice(
             2..2,
             [(2.0, 1.0), (3.0, 1.0), (2.0, 1.0)].map(|(x, y)| Point::new(x, y)),
         );
-        assert!((drawn_perimeter(&vec![vec![flat]]) - 8.0).abs() < 1e-6);
+        near(&vec![vec![flat]], 8.0);
         // A crack that can be seen is outline: a gap of 0.1 between the squares.
-        let gap = vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.1, 0.0, 2.0)]];
-        assert!((drawn_perimeter(&gap) - 16.0).abs() < 1e-6);
+        near(
+            &vec![vec![square(0.0, 0.0, 2.0)], vec![square(2.1, 0.0, 2.0)]],
+            16.0,
+        );
     }
 
     #[test]

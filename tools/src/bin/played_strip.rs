@@ -3,6 +3,8 @@
 //! (straight lines between keyframes, as written), one row per file, into one PNG.
 //!
 //! `cargo run --release -p svgmorph-tools --bin played_strip -- OUT.png ANIM.svg [ANIM2.svg ...]`
+//! (`PLAYED_TIMES=0.3,0.35` and `PLAYED_CELL=600` in the environment choose other instants and
+//! a larger cell).
 
 use resvg::tiny_skia::{Color, Pixmap, Transform};
 use svgmorph::output::path_data;
@@ -13,8 +15,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if args.len() < 2 {
         return Err("usage: played_strip OUT.png ANIM.svg [ANIM2.svg ...]".into());
     }
-    let cell = 160u32;
-    let times = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0];
+    let cell: u32 = std::env::var("PLAYED_CELL").map_or(Ok(160), |c| c.parse())?;
+    let times: Vec<f64> = match std::env::var("PLAYED_TIMES") {
+        Ok(t) => t.split(',').map(str::parse).collect::<Result<_, _>>()?,
+        Err(_) => vec![0.0, 0.2, 0.4, 0.6, 0.8, 1.0],
+    };
     let mut out = Pixmap::new(cell * times.len() as u32, cell * (args.len() - 1) as u32)
         .ok_or("too large")?;
     out.fill(Color::WHITE);
