@@ -110,15 +110,16 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     let mut excess: Vec<f64> = morphed.iter().map(|m| m.max_perimeter_excess).collect();
     excess.sort_by(f64::total_cmp);
     let p90 = excess[(excess.len() - 1) * 9 / 10];
-    // (The target; measured on the outline of what is drawn: 1.36, and 1.91 at worst, when
-    // this guard was set.)
+    // (The target is 1.45; measured on the outline of what is drawn, resolved on the outline
+    // grid: 1.336, and 1.870 at worst, when this guard was set.)
     check(
-        p90 <= 1.45,
+        p90 <= 1.40,
         format!("perimeter excess, 90th percentile {p90}"),
     );
-    // (The worst then: Tabler box-align-bottom-right -> help.)
+    // (The worst then: Tabler box-align-bottom-right -> help, a disc grown from a dozen
+    // small cores at once.)
     check(
-        excess[excess.len() - 1] <= 2.0,
+        excess[excess.len() - 1] <= 1.9,
         format!("perimeter excess, worst {}", excess[excess.len() - 1]),
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
