@@ -353,3 +353,22 @@ fn an_overlap_that_repeats_a_vertex_still_cuts_each_part_right() {
         "tabler/square-rounded-letter-g.svg",
     );
 }
+
+#[test]
+fn a_hole_of_a_part_whose_outer_chain_is_one_edge_is_kept() {
+    // Tabler's rounded square round two chevrons into Heroicons' scissors: the blades' part
+    // round the pivot (a hole of B inside A) is bordered by the core all round but for one
+    // edge, its C_out. A slit had no vertex of that edge to leave from, the hole was dropped,
+    // and the part filled the pivot at the end: the destination off by 1.3 %, refused.
+    let m = played_icons(
+        "tabler/square-rounded-chevrons-left.svg",
+        "heroicons/scissors.svg",
+    );
+    assert!(
+        m.start_error.max(m.end_error) < 0.005,
+        "ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+}

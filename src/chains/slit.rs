@@ -333,8 +333,26 @@ pub(super) fn splice_holes(
     core: &[Point],
 ) -> Vec<Point> {
     for (k, hole) in holes.iter().enumerate() {
-        if chain.len() < 3 || hole.len() < 3 {
+        if chain.len() < 2 || hole.len() < 3 {
             continue;
+        }
+        if chain.len() == 2 {
+            // A C_out of one edge (a part bordered by the core all round but for it) has no
+            // vertex a slit could leave from: it gets one, the point of the edge nearest the
+            // hole (kept off the ends, which are v_I0 and v_I1).
+            let (a, b) = (chain[0], chain[1]);
+            let q = hole
+                .iter()
+                .copied()
+                .min_by(|p, q| {
+                    let d = |x: Point| {
+                        x.distance(crate::geometry::polygon::nearest_on_segment(x, a, b))
+                    };
+                    d(*p).total_cmp(&d(*q))
+                })
+                .unwrap_or(hole[0]);
+            let s = crate::geometry::polygon::segment_share(q, a, b).clamp(0.25, 0.75);
+            chain.insert(1, a + (b - a) * s);
         }
         let mut h = hole.clone();
         if signed_area(&h) * sense > 0.0 {

@@ -154,6 +154,34 @@ fn a_hole_is_spliced_in_along_the_way_away_from_the_core() {
     assert_eq!(away.len(), 7 + 10 + 6 + hole.len() + 2);
 }
 
+#[test]
+fn a_hole_is_spliced_into_a_chain_of_one_edge() {
+    // A part bordered by the core all round but for its top edge, C_out from (10, 6) to
+    // (0, 6), with a hole inside: the slit leaves from a new vertex on that edge, above the
+    // hole, and C_out runs out along it, round the hole and back.
+    let c_out = vec![Point::new(10.0, 6.0), Point::new(0.0, 6.0)];
+    let hole = rect(6.0, 2.0, 8.0, 3.0).remove(0).remove(0);
+    let c_in = vec![
+        Point::new(0.0, 6.0),
+        Point::new(0.0, 0.0),
+        Point::new(10.0, 0.0),
+        Point::new(10.0, 6.0),
+    ];
+    let sense = signed_area(&[c_out.clone(), c_in[1..3].to_vec()].concat());
+    let chain = splice_holes(c_out, std::slice::from_ref(&hole), sense, &c_in);
+    assert_eq!(
+        (chain[0], chain[chain.len() - 1]),
+        (Point::new(10.0, 6.0), Point::new(0.0, 6.0))
+    );
+    assert!(hole.iter().all(|p| chain.contains(p)), "{chain:?}");
+    // Out along the slit from the top edge, above the hole, and back to the same foot.
+    let first = chain.iter().position(|p| hole.contains(p)).unwrap();
+    let last = chain.iter().rposition(|p| hole.contains(p)).unwrap();
+    let (foot, back) = (chain[first - 1], chain[last + 1]);
+    assert!(foot.y == 6.0 && (6.0..=8.0).contains(&foot.x), "{chain:?}");
+    assert_eq!(foot, back);
+}
+
 /// Whether no vertex of `ring` lies inside one of its edges (a slit run through a vertex).
 fn no_vertex_inside_an_edge(ring: &[Point]) {
     let n = ring.len();
