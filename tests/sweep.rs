@@ -372,3 +372,33 @@ fn a_hole_of_a_part_whose_outer_chain_is_one_edge_is_kept() {
     );
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
+
+#[test]
+fn a_cut_along_another_stretch_of_the_core_still_leaves_c_out_outward() {
+    // Icons of different sets and sizes, a sample across the corpus's Font Awesome and
+    // Phosphor folders and two icon sets: a piece cut along a chord that runs on another
+    // stretch of the core (a hole's edge; a slit along the core ring) has core edges on both
+    // sides of v_I0, and its C_out was walked along C_in: a piece of no area, the source off
+    // by 10.1 % (Font Awesome square -> Ionicons open) and 6.4 % (Tabler caravan -> Phosphor
+    // butterfly-fill), refused. C_out now leaves v_I0 the other way from C_in.
+    for (a, b) in [
+        ("fontawesome/square.svg", "icons/ionicons/open.svg"),
+        ("icons/tabler/caravan.svg", "phosphor/butterfly-fill.svg"),
+    ] {
+        let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
+        let m = sweep::run(&file(a), &file(b))
+            .played
+            .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"));
+        assert!(
+            m.start_error.max(m.end_error) < 0.005,
+            "{a} -> {b}: ends off by {} and {}",
+            m.start_error,
+            m.end_error
+        );
+        assert!(
+            m.min_core_coverage >= 0.99,
+            "{a} -> {b}: core {}",
+            m.min_core_coverage
+        );
+    }
+}

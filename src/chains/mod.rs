@@ -624,7 +624,16 @@ fn outer_chain(
         })
         .or_else(|| passes.first().copied())
         .ok_or_else(bad)?;
-    let fwd_is_core = core_edges.contains(&edge_key(ring[i0], ring[(i0 + 1) % n]));
+    // C_out leaves v_I0 the other way from C_in: away from C_in's second vertex where the
+    // ring has it beside this pass, else away from the core. (A cut that runs along another
+    // stretch of the core, a hole's edge, say, makes both edges at v_I0 core edges.)
+    let back_is_c_in = next.is_some_and(|k| key(ring[(i0 + n - 1) % n]) == k);
+    let fwd_is_c_in = next.is_some_and(|k| key(ring[(i0 + 1) % n]) == k);
+    let fwd_is_core = if fwd_is_c_in != back_is_c_in {
+        fwd_is_c_in
+    } else {
+        core_edges.contains(&edge_key(ring[i0], ring[(i0 + 1) % n]))
+    };
     let step = |i: usize| {
         if fwd_is_core {
             (i + n - 1) % n
