@@ -402,3 +402,25 @@ fn a_cut_along_another_stretch_of_the_core_still_leaves_c_out_outward() {
         );
     }
 }
+
+#[test]
+fn a_core_ring_a_piece_runs_round_is_attached_from_its_slit() {
+    // Font Awesome's fish into Heroicons' four bars: a piece of the part round the two middle
+    // bars runs round one bar's whole ring, joined to it by a slit, and touches the ring again
+    // from outside where a cut ends. The ring was attached from that second point, and the
+    // piece's C_out walked back along the bar: the source off by 22.3 %, refused. It is
+    // attached from the slit's foot, where the outline leaves the ring. It does not yet play
+    // clean: the core as played goes down to 0.907 (a guard at that level).
+    let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
+    let (a, b) = ("fontawesome/fish.svg", "icons/heroicons/bars-4.svg");
+    let m = sweep::run(&file(a), &file(b))
+        .played
+        .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"));
+    assert!(
+        m.start_error.max(m.end_error) < 0.005,
+        "ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+    assert!(m.min_core_coverage >= 0.9, "core {}", m.min_core_coverage);
+}

@@ -277,7 +277,9 @@ fn slit_to_edge(
         .map(|&(_, e, jj, f)| (e, jj, f))
 }
 
-/// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`.
+/// A vertex of `core` that `outline` passes twice, when `outline` also runs along `core`: one
+/// where the outline leaves the core ring (a pass with a core edge on one side only, the
+/// foot of the slit that joins the ring), before one it merely touches again from outside.
 pub(super) fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
     let edges = core_ring_edges(core);
     if !edge_keys(outline).any(|e| edges.contains(&e)) {
@@ -287,8 +289,16 @@ pub(super) fn pinch(core: &Ring, outline: &Ring) -> Option<usize> {
     for p in outline {
         *seen.entry(key(*p)).or_default() += 1;
     }
+    let n = outline.len();
+    let on_core = |i: usize| edges.contains(&edge_key(outline[i], outline[(i + 1) % n]));
+    let leaves: HashSet<Key> = (0..n)
+        .filter(|&i| on_core((i + n - 1) % n) != on_core(i))
+        .map(|i| key(outline[i]))
+        .collect();
+    let twice = |p: &Point| seen.get(&key(*p)).is_some_and(|&c| c >= 2);
     core.iter()
-        .position(|p| seen.get(&key(*p)).is_some_and(|&c| c >= 2))
+        .position(|p| twice(p) && leaves.contains(&key(*p)))
+        .or_else(|| core.iter().position(twice))
 }
 
 pub(super) fn core_ring_edges(ring: &Ring) -> rustc_hash::FxHashSet<(Key, Key)> {
