@@ -424,3 +424,24 @@ fn a_core_ring_a_piece_runs_round_is_attached_from_its_slit() {
     );
     assert!(m.min_core_coverage >= 0.9, "core {}", m.min_core_coverage);
 }
+
+#[test]
+fn a_part_with_a_hole_round_the_only_core_ring_keeps_the_hole() {
+    // Remix's small left arrow into its truck: the arrow is the only core ring, and the one
+    // part (the truck beyond it) runs round it, touching itself, with a hole of its own (the
+    // window). It was taken for one shape inside the other, whose part's only hole is the core
+    // ring, and the window was dropped: the destination off by 16.0 %, refused. It morphs now,
+    // but not clean: the part folds over 4.2 % of A ∪ B early on (a guard at that level).
+    let m = played_icons(
+        "remixicon/arrow-left-s-fill.svg",
+        "remixicon/truck-fill.svg",
+    );
+    assert!(
+        m.start_error.max(m.end_error) < 0.005,
+        "ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+    assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
+    assert!(m.max_fold <= 0.05, "fold {}", m.max_fold);
+}

@@ -143,12 +143,15 @@ pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<
             .flatten()
             .filter(|_| labels[k].windows(2).all(|w| w[0] == w[1]))
     };
-    // One shape inside the other: the only core ring is owned whole by a ring-shaped part.
+    // One shape inside the other: the only core ring is owned whole by a ring-shaped part,
+    // the core ring its hole (not a part with a hole of its own whose outline runs round the
+    // core ring and touches itself: that one is attached whole below, its hole kept).
     if ov.core.len() == 1
         && ov.core[0].len() == 1
         && all.len() == 1
         && all[0].1.len() == 2
         && whole(0).is_some()
+        && edge_keys(&all[0].1[1]).all(|e| core_edges.contains(&e))
     {
         if nested {
             return Ok(nested_layout(core_rings[0], &all[0].1[0], all[0].0));
