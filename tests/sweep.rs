@@ -125,31 +125,50 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// What a player plays of one pair of `tests/corpus/icons` (folder/file.svg each), written
-/// with the command line's defaults; the pair must morph.
-fn played_icons(a: &str, b: &str) -> svgmorph::quality::Measures {
-    let icon = |f: &str| common::data(&format!("tests/corpus/icons/{f}"));
-    sweep::run(&icon(a), &icon(b))
+/// What a player plays of one pair of `tests/corpus` (folder/file.svg each), written with
+/// the command line's defaults; the pair must morph.
+fn played(a: &str, b: &str) -> svgmorph::quality::Measures {
+    let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
+    sweep::run(&file(a), &file(b))
         .played
         .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"))
 }
 
-/// Plays `a` into `b` (icons of `tests/corpus/icons`) and asserts what is played is clean: no
-/// proper crossing, the core covered to 0.99, no step back or fold over 0.1 %.
-fn plays_clean(a: &str, b: &str) {
-    let m = played_icons(a, b);
-    assert_eq!(m.proper_crossing_frames, 0, "{a} -> {b}: crossings");
+/// [`played`] for a pair of `tests/corpus/icons`.
+fn played_icons(a: &str, b: &str) -> svgmorph::quality::Measures {
+    played(&format!("icons/{a}"), &format!("icons/{b}"))
+}
+
+/// Asserts both end frames of what is played are within `share` of the inputs' areas.
+fn ends_within(m: &svgmorph::quality::Measures, share: f64, what: &str) {
+    assert!(
+        m.start_error.max(m.end_error) < share,
+        "{what}: ends off by {} and {}",
+        m.start_error,
+        m.end_error
+    );
+}
+
+/// Asserts what is played is clean: no proper crossing, the core covered to 0.99, no step
+/// back or fold over 0.1 %.
+fn clean(m: &svgmorph::quality::Measures, what: &str) {
+    assert_eq!(m.proper_crossing_frames, 0, "{what}: crossings");
     assert!(
         m.min_core_coverage >= 0.99,
-        "{a} -> {b}: core {}",
+        "{what}: core {}",
         m.min_core_coverage
     );
     assert!(
         m.max_regression <= 0.001,
-        "{a} -> {b}: step back {}",
+        "{what}: step back {}",
         m.max_regression
     );
-    assert!(m.max_fold <= 0.001, "{a} -> {b}: fold {}", m.max_fold);
+    assert!(m.max_fold <= 0.001, "{what}: fold {}", m.max_fold);
+}
+
+/// Plays `a` into `b` (icons of `tests/corpus/icons`) and asserts what is played is clean.
+fn plays_clean(a: &str, b: &str) {
+    clean(&played_icons(a, b), &format!("{a} -> {b}"));
 }
 
 #[test]
@@ -158,12 +177,7 @@ fn the_last_refusal_of_the_icon_sweep_morphs() {
     // that fills the hole round the dot was an island that filled the dot at the start (source
     // off by 2.9 %, refused); it grows from the hole's outline in to the dot.
     let m = played_icons("tabler/brand-bitbucket.svg", "tabler/dice-1.svg");
-    assert!(
-        m.start_error.max(m.end_error) < 0.002,
-        "ends off by {} and {}",
-        m.start_error,
-        m.end_error
-    );
+    ends_within(&m, 0.002, "brand-bitbucket -> dice-1");
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
 
@@ -342,16 +356,8 @@ fn an_overlap_that_repeats_a_vertex_still_cuts_each_part_right() {
         "ionicons/logo-markdown.svg",
         "tabler/square-rounded-letter-g.svg",
     );
-    assert!(
-        m.start_error.max(m.end_error) < 0.005,
-        "ends off by {} and {}",
-        m.start_error,
-        m.end_error
-    );
-    plays_clean(
-        "ionicons/logo-markdown.svg",
-        "tabler/square-rounded-letter-g.svg",
-    );
+    ends_within(&m, 0.005, "logo-markdown -> square-rounded-letter-g");
+    clean(&m, "logo-markdown -> square-rounded-letter-g");
 }
 
 #[test]
@@ -364,12 +370,7 @@ fn a_hole_of_a_part_whose_outer_chain_is_one_edge_is_kept() {
         "tabler/square-rounded-chevrons-left.svg",
         "heroicons/scissors.svg",
     );
-    assert!(
-        m.start_error.max(m.end_error) < 0.005,
-        "ends off by {} and {}",
-        m.start_error,
-        m.end_error
-    );
+    ends_within(&m, 0.005, "square-rounded-chevrons-left -> scissors");
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
 }
 
@@ -385,16 +386,8 @@ fn a_cut_along_another_stretch_of_the_core_still_leaves_c_out_outward() {
         ("fontawesome/square.svg", "icons/ionicons/open.svg"),
         ("icons/tabler/caravan.svg", "phosphor/butterfly-fill.svg"),
     ] {
-        let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
-        let m = sweep::run(&file(a), &file(b))
-            .played
-            .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"));
-        assert!(
-            m.start_error.max(m.end_error) < 0.005,
-            "{a} -> {b}: ends off by {} and {}",
-            m.start_error,
-            m.end_error
-        );
+        let m = played(a, b);
+        ends_within(&m, 0.005, &format!("{a} -> {b}"));
         assert!(
             m.min_core_coverage >= 0.99,
             "{a} -> {b}: core {}",
@@ -411,17 +404,8 @@ fn a_core_ring_a_piece_runs_round_is_attached_from_its_slit() {
     // piece's C_out walked back along the bar: the source off by 22.3 %, refused. It is
     // attached from the slit's foot, where the outline leaves the ring. It does not yet play
     // clean: the core as played goes down to 0.907 (a guard at that level).
-    let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
-    let (a, b) = ("fontawesome/fish.svg", "icons/heroicons/bars-4.svg");
-    let m = sweep::run(&file(a), &file(b))
-        .played
-        .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"));
-    assert!(
-        m.start_error.max(m.end_error) < 0.005,
-        "ends off by {} and {}",
-        m.start_error,
-        m.end_error
-    );
+    let m = played("fontawesome/fish.svg", "icons/heroicons/bars-4.svg");
+    ends_within(&m, 0.005, "fish -> bars-4");
     assert!(m.min_core_coverage >= 0.9, "core {}", m.min_core_coverage);
 }
 
@@ -436,12 +420,7 @@ fn a_part_with_a_hole_round_the_only_core_ring_keeps_the_hole() {
         "remixicon/arrow-left-s-fill.svg",
         "remixicon/truck-fill.svg",
     );
-    assert!(
-        m.start_error.max(m.end_error) < 0.005,
-        "ends off by {} and {}",
-        m.start_error,
-        m.end_error
-    );
+    ends_within(&m, 0.005, "arrow-left-s-fill -> truck-fill");
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
     assert!(m.max_fold <= 0.05, "fold {}", m.max_fold);
 }
