@@ -14,7 +14,7 @@
 
 use crate::chains::Part;
 use crate::geometry::geodesic::Triangulation;
-use crate::geometry::polygon::{bbox, crossing_pairs, crossings_up_to};
+use crate::geometry::polygon::{bbox, chain_length, crossing_pairs, crossings_up_to};
 use crate::geometry::Point;
 use crate::resample::{self, Sampling};
 use std::sync::Arc;
@@ -150,11 +150,43 @@ pub fn split_by_geodesic(part: &Part) -> Split {
     let out_ids: Vec<usize> = (0..=i1).collect();
     let mut in_ids: Vec<usize> = (i1 + 1..ring.len()).collect();
     in_ids.extend([0, i1]);
-    let (d_in, d_out) = (tri.distances_from(&in_ids), tri.distances_from(&out_ids));
     // C_in vertex j (1..=n) sits at ring index i1 + (n + 1 - j).
+    let (d_in, d_out) = (tri.distances_from(&in_ids), tri.distances_from(&out_ids));
     let out = deepest(&(1..=m).map(|k| d_in[k]).collect::<Vec<_>>());
     let inner = deepest(&(1..=n).map(|j| d_out[i1 + n + 1 - j]).collect::<Vec<_>>());
+    let deep = Split { out, inner };
+    if part.c_out[0] != part.c_out[i1] || m < 2 || n < 2 || !lopsided(part, deep) {
+        return deep;
+    }
+    // A part round a whole ring of the core, opened by a slit (v_I0 = v_I1), whose deepest
+    // vertices would give one side far more of C_out than of C_in: its outer ring is about as
+    // deep all round, and deepest somewhere near the slit. Each chain is split where walking
+    // inside the part to v_I0 and to v_I1 is as far: across the part from the slit, on both
+    // chains alike.
+    let (d0, d1) = (tri.distances_from(&[0]), tri.distances_from(&[i1]));
+    let out = balanced(&(1..=m).map(|k| d0[k] - d1[k]).collect::<Vec<_>>());
+    let inner = balanced(
+        &(1..=n)
+            .map(|j| d0[i1 + n + 1 - j] - d1[i1 + n + 1 - j])
+            .collect::<Vec<_>>(),
+    );
     Split { out, inner }
+}
+
+/// The share of C_out's length, and of C_in's, on the v_I0 side of `split`.
+fn shares(part: &Part, split: Split) -> (f64, f64) {
+    let share = |c: &[Point], k: usize| chain_length(&c[..=k]) / chain_length(c).max(1e-300);
+    (
+        share(&part.c_out, split.out),
+        share(&part.c_in, split.inner),
+    )
+}
+
+/// Whether `split` gives the v_I0 side a share of one chain's length more than a quarter
+/// of the whole off its share of the other's.
+fn lopsided(part: &Part, split: Split) -> bool {
+    let (o, i) = shares(part, split);
+    (o - i).abs() > 0.25
 }
 
 /// Depths within this share of the deepest count as equally deep (distances along a
@@ -171,6 +203,15 @@ fn deepest(v: &[f64]) -> usize {
     let first = v.iter().position(|&x| x >= floor).unwrap_or(0);
     let last = v.iter().rposition(|&x| x >= floor).unwrap_or(first);
     (first + last) / 2 + 1
+}
+
+/// 1-based position of the value nearest 0 (walking to either intersection vertex as far); 0
+/// if empty.
+fn balanced(v: &[f64]) -> usize {
+    v.iter()
+        .enumerate()
+        .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .map_or(0, |(i, _)| i + 1)
 }
 
 /// The matched vertices of one side, counted from its intersection vertex outwards.
@@ -365,6 +406,77 @@ mod tests {
                 mm.levels
             );
         }
+    }
+
+    /// Points every `step` along the arc of radius `r` round `c` from angle `a0` to `a1`
+    /// (radians, y down), both ends kept.
+    fn arc(c: (f64, f64), r: f64, a0: f64, a1: f64, step: f64) -> Vec<Point> {
+        let k = ((a1 - a0).abs() * r / step).ceil().max(1.0) as usize;
+        (0..=k)
+            .map(|i| {
+                let a = a0 + (a1 - a0) * i as f64 / k as f64;
+                Point::new(c.0 + r * a.cos(), c.1 + r * a.sin())
+            })
+            .collect()
+    }
+
+    /// `chains` joined end to start (each one's first point dropped after the first).
+    fn joined(chains: &[Vec<Point>]) -> Vec<Point> {
+        let mut out = chains[0].clone();
+        for c in &chains[1..] {
+            out.extend(c.iter().skip(1).copied());
+        }
+        out
+    }
+
+    #[test]
+    fn a_part_round_a_core_ring_splits_across_from_its_slit() {
+        // A pill (the core ring) in a rounded box, the part between them opened by a slit
+        // from the pill's upper left out to the box's left side (Material Design Icons'
+        // toggle-switch and Bootstrap's fast-forward-btn-fill as placed). The box's corners
+        // are about as deep as each other, and distances along the triangulation make the one
+        // beside the slit the deepest: split there, the first side had a tenth of C_out
+        // against more than half of C_in.
+        use std::f64::consts::PI;
+        let (step, a0) = (0.1, 219.3f64.to_radians());
+        let vi = Point::new(7.0 + 5.0 * a0.cos(), 12.0 + 5.0 * a0.sin());
+        let line = |a: Point, b: Point| -> Vec<Point> {
+            let k = (a.distance(b) / step).ceil().max(1.0) as usize;
+            (0..=k).map(|i| a.lerp(b, i as f64 / k as f64)).collect()
+        };
+        let p = Point::new;
+        let c_in = joined(&[
+            arc((7.0, 12.0), 5.0, a0, 1.5 * PI, step),
+            line(p(7.0, 7.0), p(17.0, 7.0)),
+            arc((17.0, 12.0), 5.0, 1.5 * PI, 2.5 * PI, step),
+            line(p(17.0, 17.0), p(7.0, 17.0)),
+            arc((7.0, 12.0), 5.0, 0.5 * PI, a0, step),
+        ]);
+        let foot = p(0.0, vi.y);
+        let c_out = joined(&[
+            line(vi, foot),
+            line(foot, p(0.0, 6.0)),
+            arc((3.0, 6.0), 3.0, PI, 1.5 * PI, step),
+            line(p(3.0, 3.0), p(21.0, 3.0)),
+            arc((21.0, 6.0), 3.0, 1.5 * PI, 2.0 * PI, step),
+            line(p(24.0, 6.0), p(24.0, 18.0)),
+            arc((21.0, 18.0), 3.0, 0.0, 0.5 * PI, step),
+            line(p(21.0, 21.0), p(3.0, 21.0)),
+            arc((3.0, 18.0), 3.0, 0.5 * PI, PI, step),
+            line(p(0.0, 18.0), foot),
+            line(foot, vi),
+        ]);
+        let part = Part {
+            kind: PartKind::Grown,
+            c_out,
+            c_in,
+        };
+        let split = split_by_geodesic(&part);
+        let (o, i) = shares(&part, split);
+        assert!((o - i).abs() < 0.1, "shares of C_out {o}, of C_in {i}");
+        // Across from the slit: on the right of both rings.
+        let (o, i) = (part.c_out[split.out], part.c_in[split.inner]);
+        assert!(o.x > 20.0 && i.x > 17.0, "split at {o:?} and {i:?}");
     }
 
     #[test]

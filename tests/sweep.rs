@@ -172,6 +172,24 @@ fn plays_clean(a: &str, b: &str) {
 }
 
 #[test]
+fn a_part_round_a_core_ring_grows_from_both_sides_of_its_slit_alike() {
+    // A toggle switch (a pill round a round hole) into a fast-forward button (a rounded
+    // square): the part that grows round the pill is opened by a slit at its top left, and its
+    // outer ring is farthest from the pill beside the slit. Split there, almost all of the
+    // button was matched with the first half of the pill: the pill's far end slid round to
+    // the slit, cutting across the core (0.953 as played).
+    let file = |f: &str| common::data(&format!("tests/data/{f}"));
+    let m = sweep::run(
+        &file("mdi-toggle-switch.svg"),
+        &file("bootstrap-fast-forward-btn-fill.svg"),
+    )
+    .played
+    .expect("toggle-switch -> fast-forward-btn-fill");
+    clean(&m, "toggle-switch -> fast-forward-btn-fill");
+    ends_within(&m, 0.002, "toggle-switch -> fast-forward-btn-fill");
+}
+
+#[test]
 fn the_last_refusal_of_the_icon_sweep_morphs() {
     // Tabler's badge round a trapezoid hole into a die round a dot inside that hole: the part
     // that fills the hole round the dot was an island that filled the dot at the start (source
