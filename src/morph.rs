@@ -1,7 +1,7 @@
 //! The whole pipeline for two regions: overlap, chains, resampling, paths, merge.
 
 use crate::align::{self, Alignment, Motion};
-use crate::chains::{self, Layout, Part, PartKind};
+use crate::chains::{self, ChainEnd, Layout, Part, PartKind};
 use crate::distance::{self, Matching};
 use crate::error::{End, Error, NoCrossing, Result, Unsupported};
 use crate::geometry::similarity::Similarity;
@@ -197,10 +197,35 @@ impl Morph {
             Motion::Auto if options.offset.is_some() || options.strict => None,
             mode => align::decide(mode, &a, &b),
         };
+        match Morph::refined(&a, &b, motion, options, &choose, ChainEnd::First) {
+            // Where a part's outline passes v_I1 twice, the first pass may end its C_out too
+            // early (round a hole joined at a touch point): built again, each C_out ending at
+            // the pass that goes on into its C_in. The first refusal is told if that is off too.
+            Err(
+                e @ Error::Unsupported {
+                    reason: Unsupported::EndOff { .. },
+                    ..
+                },
+            ) => Morph::refined(&a, &b, motion, options, &choose, ChainEnd::IntoCIn).or(Err(e)),
+            other => other,
+        }
+    }
+
+    /// The morph of the nonzero-filled `a` into `b`, built again at a finer density while an
+    /// end frame is off ([`Morph::with_methods`]), C_outs ending as `end` says; refused if
+    /// still off.
+    fn refined(
+        a: &Region,
+        b: &Region,
+        motion: Option<Alignment>,
+        options: &Options,
+        choose: &(impl Fn(usize, &Part) -> Method + Sync),
+        end: ChainEnd,
+    ) -> Result<Morph> {
         let mut options = *options;
         let first = options.density;
         loop {
-            let morph = Morph::build(&a, &b, motion, &options, &choose)?;
+            let morph = Morph::build(a, b, motion, &options, choose, end)?;
             // A morph that moves aims at end frames within MOTION_END_TOLERANCE, refining
             // while it can, and is refused only beyond END_TOLERANCE.
             let aim = match motion {
@@ -234,6 +259,7 @@ impl Morph {
         motion: Option<Alignment>,
         options: &Options,
         choose: impl Fn(usize, &Part) -> Method + Sync,
+        end: ChainEnd,
     ) -> Result<Morph> {
         let drawn_b = b;
         let laid;
@@ -264,7 +290,7 @@ impl Morph {
                 reason: NoCrossing::ApartEvenMoved,
             });
         }
-        let mut layout = chains::layout_with(&ov, !options.strict, min_width)?;
+        let mut layout = chains::layout_with(&ov, !options.strict, min_width, end)?;
         let sampling = Sampling::new(&layout, spacing);
         resample::resample_outlines(&mut layout, &sampling);
         let matchings: Vec<Matching> = layout

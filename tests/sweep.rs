@@ -190,6 +190,21 @@ fn a_part_round_a_core_ring_grows_from_both_sides_of_its_slit_alike() {
 }
 
 #[test]
+fn a_c_out_cut_short_at_a_touch_point_is_tried_again_to_the_pass_into_c_in() {
+    // Tabler's rounded square round a chevron into Heroicons' battery: a part's outline
+    // passes v_I1 twice (a hole joined at a point of the core ring), and its C_out, ended at
+    // the first pass, left the source off by 6.0 % (refused; the one refusal of 1,500 random
+    // pairs across all six folders). Ending every C_out at the pass that goes on into C_in
+    // breaks other pairs, so it is tried only where the first rule would be refused.
+    let m = played_icons(
+        "tabler/square-rounded-chevron-up.svg",
+        "heroicons/battery-100.svg",
+    );
+    ends_within(&m, 0.002, "square-rounded-chevron-up -> battery-100");
+    clean(&m, "square-rounded-chevron-up -> battery-100");
+}
+
+#[test]
 fn the_last_refusal_of_the_icon_sweep_morphs() {
     // Tabler's badge round a trapezoid hole into a die round a dot inside that hole: the part
     // that fills the hole round the dot was an island that filled the dot at the start (source

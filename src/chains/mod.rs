@@ -116,15 +116,33 @@ fn edge_key(a: Point, b: Point) -> (Key, Key) {
 /// its own, is cut into parts attached along one each (see `cut_apart`); where no cut takes a
 /// stretch off, the part keeps its longest and leaves the others (see `attach_once`).
 pub fn layout(ov: &Overlap) -> Result<Layout> {
-    layout_with(ov, true, 0.0)
+    layout_with(ov, true, 0.0, ChainEnd::First)
+}
+
+/// Where a part's C_out ends when its outline passes v_I1 more than once (it touches itself
+/// there: a hole of the part joined to its outline at a point of the core ring, say).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum ChainEnd {
+    /// At the first pass of v_I1, walking from v_I0.
+    #[default]
+    First,
+    /// At the pass from which the outline goes on into C_in (its next vertex is C_in's
+    /// second-to-last), where there is one; else at the first. Tried where the first rule
+    /// would leave an end frame off (see `Morph::with_methods`).
+    IntoCIn,
 }
 
 /// [`layout`], with `nested` saying whether one shape inside the other (outlines apart) is
 /// morphed through a slit (see [`nested_layout`]) or reported as an error, and `min_width`
 /// the mean width (2 · area / perimeter) under which a part is a sliver: where the outlines of
 /// A and B run together but were flattened differently. Slivers are left out, their outline
-/// shared with the core counting as shared outline.
-pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<Layout> {
+/// shared with the core counting as shared outline; `end` says where a C_out ends ([`ChainEnd`]).
+pub(crate) fn layout_with(
+    ov: &Overlap,
+    nested: bool,
+    min_width: f64,
+    end: ChainEnd,
+) -> Result<Layout> {
     if ov.core.is_empty() {
         return apart_layout(ov);
     }
@@ -164,9 +182,9 @@ pub(crate) fn layout_with(ov: &Overlap, nested: bool, min_width: f64) -> Result<
         if let Some(i) = whole(k) {
             used[i] += 1;
             let (kind, shape) = all[i];
-            layout.attach_whole(ring, kind, shape, &core_edges, nested)?;
+            layout.attach_whole(ring, kind, shape, (&core_edges, end), nested)?;
         } else {
-            layout.attach_runs(ring, &labels[k], &all, &mut used, &core_edges)?;
+            layout.attach_runs(ring, &labels[k], &all, &mut used, (&core_edges, end))?;
         }
     }
     for (kind, shape) in gaps {
@@ -458,7 +476,7 @@ impl Layout {
         ring: &Ring,
         kind: PartKind,
         shape: &[Ring],
-        core_edges: &HashSet<(Key, Key)>,
+        (core_edges, end): (&HashSet<(Key, Key)>, ChainEnd),
         nested: bool,
     ) -> Result<()> {
         // The part's outline is this ring itself (not an outline that runs round it and
@@ -495,7 +513,7 @@ impl Layout {
                 Some(v) => {
                     let n = ring.len();
                     let c_in: Vec<Point> = (0..=n).map(|k| ring[(v + k) % n]).collect();
-                    let mut c_out = outer_chain(&shape[0], &c_in, core_edges)?;
+                    let mut c_out = outer_chain(&shape[0], &c_in, core_edges, end)?;
                     if !others.is_empty() {
                         c_out = splice_holes(c_out, &others, signed_area(&shape[0]), &c_in);
                     }
@@ -520,7 +538,7 @@ impl Layout {
         labels: &[Option<usize>],
         all: &[(PartKind, &Vec<Ring>)],
         used: &mut [usize],
-        core_edges: &HashSet<(Key, Key)>,
+        (core_edges, end): (&HashSet<(Key, Key)>, ChainEnd),
     ) -> Result<()> {
         let mut runs = split_runs(ring, labels)?;
         for r in runs.iter_mut() {
@@ -534,7 +552,7 @@ impl Layout {
                         reason: Unsupported::AroundOverlap,
                     });
                 }
-                let mut c_out = outer_chain(&shape[0], &r.chain, core_edges)?;
+                let mut c_out = outer_chain(&shape[0], &r.chain, core_edges, end)?;
                 if shape.len() > 1 {
                     // A hole of the part is C_out too: joined to it by a slit.
                     let sense = signed_area(&c_out)
@@ -607,6 +625,7 @@ fn outer_chain(
     ring: &Ring,
     c_in: &[Point],
     core_edges: &rustc_hash::FxHashSet<(Key, Key)>,
+    end: ChainEnd,
 ) -> Result<Vec<Point>> {
     let n = ring.len();
     let (v0, v1) = (c_in[0], c_in[c_in.len() - 1]);
@@ -644,14 +663,25 @@ fn outer_chain(
             (i + 1) % n
         }
     };
+    let into_c_in = c_in.len().checked_sub(2).map(|k| key(c_in[k]));
     let mut out = vec![ring[i0]];
+    let mut first_pass = None;
     let mut i = i0;
     for _ in 0..n {
         i = step(i);
         out.push(ring[i]);
         if key(ring[i]) == key(v1) {
-            return Ok(out);
+            if end == ChainEnd::First || into_c_in == Some(key(ring[step(i)])) {
+                return Ok(out);
+            }
+            first_pass.get_or_insert(out.len());
         }
     }
-    Err(bad())
+    match first_pass {
+        Some(len) => {
+            out.truncate(len);
+            Ok(out)
+        }
+        None => Err(bad()),
+    }
 }
