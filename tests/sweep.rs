@@ -190,6 +190,24 @@ fn a_part_round_a_core_ring_grows_from_both_sides_of_its_slit_alike() {
 }
 
 #[test]
+fn a_part_whose_outline_touches_itself_has_depth_paths_through_the_touch_point() {
+    // Bootstrap's x-circle into Simple Icons' serverless mark (three slanted bars): a part of
+    // the disc that sinks has an outline that touches itself, so its triangulation is two
+    // pieces that share a point, and a vertex of one had no path to its foot on C_in in the
+    // other. Without depth paths the part sank by boundary paths that bared the core (0.950
+    // as played).
+    let file = |f: &str| common::data(&format!("tests/data/{f}"));
+    let m = sweep::run(
+        &file("bootstrap-x-circle-fill.svg"),
+        &file("simple-icons-serverless.svg"),
+    )
+    .played
+    .expect("x-circle-fill -> serverless");
+    clean(&m, "x-circle-fill -> serverless");
+    ends_within(&m, 0.002, "x-circle-fill -> serverless");
+}
+
+#[test]
 fn a_c_out_cut_short_at_a_touch_point_is_tried_again_to_the_pass_into_c_in() {
     // Tabler's rounded square round a chevron into Heroicons' battery: a part's outline
     // passes v_I1 twice (a hole joined at a point of the core ring), and its C_out, ended at

@@ -50,7 +50,25 @@ pub(crate) struct Triangulation {
     depth: Vec<u32>,
     /// The triangles' boxes for [`Self::locate`], built at its first call.
     boxes: std::sync::OnceLock<Boxes>,
+    /// Where pieces of the triangulation meet, built at the first path between two
+    /// ([`Self::meeting_point`]).
+    meets: std::sync::OnceLock<Meets>,
 }
+
+/// Where the pieces of a triangulation meet (a ring that touches itself), for paths from one
+/// to another.
+#[derive(Clone, Debug)]
+struct Meets {
+    /// Each triangle's piece: the root of its dual tree.
+    piece: Vec<usize>,
+    /// The points where two pieces or more meet, each with a triangle round it in each
+    /// piece there.
+    points: Vec<Meeting>,
+}
+
+/// A point of the ring and, for each piece with a triangle round it, one such triangle
+/// (triangle, piece).
+type Meeting = (Point, Vec<(usize, usize)>);
 
 /// Twice the area below which a triangle counts as flat (its barycentric coordinates are not
 /// worked out from it).
@@ -170,6 +188,7 @@ impl Triangulation {
             parent,
             depth,
             boxes: std::sync::OnceLock::new(),
+            meets: std::sync::OnceLock::new(),
         })
     }
 
@@ -444,18 +463,94 @@ impl Triangulation {
     /// [`Self::shortest_path_between`] with the vertex's position, it leaves the vertex by the
     /// triangles round it: where the ring passes one point twice (the two sides of a slit),
     /// each pass starts on its own side instead of on whichever side locating the point finds.
+    ///
+    /// Where the ring touches itself, the triangulation is in pieces that meet at a point:
+    /// from a piece to another the path goes through the point where they meet.
     pub(crate) fn shortest_path_from_vertex(&self, v: usize, q: Point) -> Option<Vec<Point>> {
         let tq = self.locate(q)?;
         let (v_in, pre) = self.anchor(v, v)?;
-        let mut sleeve = self
-            .tree_sleeve(self.around[v_in][0], tq, usize::MAX)
-            .ok()?;
-        self.start_at_last_round(&mut sleeve, v_in);
+        let from = self.around[v_in][0];
         let mut path = vec![self.pts[v]];
         path.extend(pre);
-        path.extend(self.pull(self.pts[v_in], q, &sleeve)?);
+        match self.tree_sleeve(from, tq, usize::MAX) {
+            Ok(mut sleeve) => {
+                self.start_at_last_round(&mut sleeve, v_in);
+                path.extend(self.pull(self.pts[v_in], q, &sleeve)?);
+            }
+            Err(Apart) => {
+                let (at, t_here, t_there) = self.meeting_point(from, tq, self.pts[v_in], q)?;
+                let mut sleeve = self.tree_sleeve(from, t_here, usize::MAX).ok()?;
+                self.start_at_last_round(&mut sleeve, v_in);
+                path.extend(self.pull(self.pts[v_in], at, &sleeve)?);
+                let sleeve = self.tree_sleeve(t_there, tq, usize::MAX).ok()?;
+                path.extend(self.pull(at, q, &sleeve)?);
+            }
+            Err(TooLong) => return None,
+        }
         path.dedup();
         Some(path)
+    }
+
+    /// Where the pieces of the triangulation meet ([`Meets`]), worked out once.
+    fn meets(&self) -> &Meets {
+        self.meets.get_or_init(|| {
+            let mut piece = vec![NONE; self.tris.len()];
+            let mut chain = Vec::new();
+            for t in 0..self.tris.len() {
+                let mut u = t;
+                while piece[u] == NONE && self.parent[u] != NONE {
+                    chain.push(u);
+                    u = self.parent[u];
+                }
+                let root = if piece[u] == NONE { u } else { piece[u] };
+                piece[u] = root;
+                for c in chain.drain(..) {
+                    piece[c] = root;
+                }
+            }
+            let mut at: rustc_hash::FxHashMap<(u64, u64), Meeting> =
+                rustc_hash::FxHashMap::default();
+            for (w, tris) in self.around.iter().enumerate() {
+                let p = self.pts[w];
+                let e = at
+                    .entry(crate::geometry::point_key(p))
+                    .or_insert_with(|| (p, Vec::new()));
+                for &t in tris {
+                    if e.1.iter().all(|&(_, r)| r != piece[t]) {
+                        e.1.push((t, piece[t]));
+                    }
+                }
+            }
+            let mut points: Vec<Meeting> =
+                at.into_values().filter(|(_, ts)| ts.len() > 1).collect();
+            // In a fixed order, whatever the hash map's.
+            points.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.0.y.total_cmp(&b.0.y)));
+            Meets { piece, points }
+        })
+    }
+
+    /// A point where the pieces of triangles `here` and `there` meet, with a triangle round it
+    /// in each: of those, the one nearest the way from `p` to `q`.
+    fn meeting_point(
+        &self,
+        here: usize,
+        there: usize,
+        p: Point,
+        q: Point,
+    ) -> Option<(Point, usize, usize)> {
+        let meets = self.meets();
+        let (a, b) = (meets.piece[here], meets.piece[there]);
+        let in_piece = |ts: &[(usize, usize)], r: usize| {
+            ts.iter().find(|&&(_, piece)| piece == r).map(|&(t, _)| t)
+        };
+        meets
+            .points
+            .iter()
+            .filter_map(|(m, ts)| Some((*m, in_piece(ts, a)?, in_piece(ts, b)?)))
+            .min_by(|x, y| {
+                let cost = |m: Point| p.distance(m) + m.distance(q);
+                cost(x.0).total_cmp(&cost(y.0))
+            })
     }
 
     /// The shortest path inside the polygon from `p`, a point on the ring's edge from vertex

@@ -333,3 +333,30 @@ fn a_path_from_a_slits_side_starts_on_that_side() {
     assert!((len(t.shortest_path_from_edge(2, on, below)) - 2f64.hypot(3.0)).abs() < 1e-9);
     assert!((len(t.shortest_path_from_edge(3, on, below)) - (3.0 + 5f64.hypot(3.0))).abs() < 1e-9);
 }
+
+#[test]
+fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
+    // Two 4 × 4 squares touching at the corner (4, 4), one ring passing it twice (vertices 2
+    // and 6): earcut triangulates each square on its own, two pieces that share a point only.
+    let ring: Vec<Point> = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 4.0),
+        (8.0, 4.0),
+        (8.0, 8.0),
+        (4.0, 8.0),
+        (4.0, 4.0),
+        (0.0, 4.0),
+    ]
+    .iter()
+    .map(|&(x, y)| Point::new(x, y))
+    .collect();
+    let t = Triangulation::new(&ring).expect("triangulates");
+    // From the first square's corner (0, 0) to (7, 5) in the second, through (4, 4).
+    let path = t
+        .shortest_path_from_vertex(0, Point::new(7.0, 5.0))
+        .expect("a path through the shared corner");
+    assert!(path.contains(&Point::new(4.0, 4.0)), "{path:?}");
+    let want = 32f64.sqrt() + 10f64.sqrt();
+    assert!((chain_length(&path) - want).abs() < 1e-9, "{path:?}");
+}
