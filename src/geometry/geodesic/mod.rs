@@ -48,6 +48,9 @@ pub(crate) struct Triangulation {
     /// that a sleeve costs its own length, not a search of the whole triangulation.
     parent: Vec<usize>,
     depth: Vec<u32>,
+    /// Each triangle's piece of the triangulation: the root of its dual tree (a ring that
+    /// touches itself triangulates as pieces that share a point).
+    piece: Vec<usize>,
     /// The triangles' boxes for [`Self::locate`], built at its first call.
     boxes: std::sync::OnceLock<Boxes>,
     /// Where pieces of the triangulation meet, built at the first path between two
@@ -56,15 +59,9 @@ pub(crate) struct Triangulation {
 }
 
 /// Where the pieces of a triangulation meet (a ring that touches itself), for paths from one
-/// to another.
-#[derive(Clone, Debug)]
-struct Meets {
-    /// Each triangle's piece: the root of its dual tree.
-    piece: Vec<usize>,
-    /// The points where two pieces or more meet, each with a triangle round it in each
-    /// piece there.
-    points: Vec<Meeting>,
-}
+/// to another: the points where two pieces or more meet, each with a triangle round it in
+/// each piece there.
+type Meets = Vec<Meeting>;
 
 /// A point of the ring and, for each piece with a triangle round it, one such triangle
 /// (triangle, piece).
@@ -179,7 +176,7 @@ impl Triangulation {
                 around[v].push(ti);
             }
         }
-        let (parent, depth) = dual_tree(&nbr);
+        let (parent, depth, piece) = dual_tree(&nbr);
         Some(Triangulation {
             pts: ring.to_vec(),
             tris,
@@ -187,6 +184,7 @@ impl Triangulation {
             around,
             parent,
             depth,
+            piece,
             boxes: std::sync::OnceLock::new(),
             meets: std::sync::OnceLock::new(),
         })
@@ -494,20 +492,7 @@ impl Triangulation {
     /// Where the pieces of the triangulation meet ([`Meets`]), worked out once.
     fn meets(&self) -> &Meets {
         self.meets.get_or_init(|| {
-            let mut piece = vec![NONE; self.tris.len()];
-            let mut chain = Vec::new();
-            for t in 0..self.tris.len() {
-                let mut u = t;
-                while piece[u] == NONE && self.parent[u] != NONE {
-                    chain.push(u);
-                    u = self.parent[u];
-                }
-                let root = if piece[u] == NONE { u } else { piece[u] };
-                piece[u] = root;
-                for c in chain.drain(..) {
-                    piece[c] = root;
-                }
-            }
+            let piece = &self.piece;
             let mut at: rustc_hash::FxHashMap<(u64, u64), Meeting> =
                 rustc_hash::FxHashMap::default();
             for (w, tris) in self.around.iter().enumerate() {
@@ -525,7 +510,7 @@ impl Triangulation {
                 at.into_values().filter(|(_, ts)| ts.len() > 1).collect();
             // In a fixed order, whatever the hash map's.
             points.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.0.y.total_cmp(&b.0.y)));
-            Meets { piece, points }
+            points
         })
     }
 
@@ -538,13 +523,11 @@ impl Triangulation {
         p: Point,
         q: Point,
     ) -> Option<(Point, usize, usize)> {
-        let meets = self.meets();
-        let (a, b) = (meets.piece[here], meets.piece[there]);
+        let (a, b) = (self.piece[here], self.piece[there]);
         let in_piece = |ts: &[(usize, usize)], r: usize| {
             ts.iter().find(|&&(_, piece)| piece == r).map(|&(t, _)| t)
         };
-        meets
-            .points
+        self.meets()
             .iter()
             .filter_map(|(m, ts)| Some((*m, in_piece(ts, a)?, in_piece(ts, b)?)))
             .min_by(|x, y| {
@@ -654,26 +637,33 @@ impl Triangulation {
     }
 }
 
-/// Parents and depths of the dual graph's breadth-first trees, one per connected component.
-fn dual_tree(nbr: &[[usize; 3]]) -> (Vec<usize>, Vec<u32>) {
+/// Parents, depths and roots of the dual graph's breadth-first trees, one per connected
+/// component.
+fn dual_tree(nbr: &[[usize; 3]]) -> DualTree {
     let mut parent = vec![NONE; nbr.len()];
     let mut depth = vec![u32::MAX; nbr.len()];
+    let mut piece = vec![NONE; nbr.len()];
     let mut queue = VecDeque::new();
     for root in 0..nbr.len() {
         if depth[root] != u32::MAX {
             continue;
         }
         depth[root] = 0;
+        piece[root] = root;
         queue.push_back(root);
         while let Some(t) = queue.pop_front() {
             for &u in &nbr[t] {
                 if u != NONE && depth[u] == u32::MAX {
                     depth[u] = depth[t] + 1;
                     parent[u] = t;
+                    piece[u] = root;
                     queue.push_back(u);
                 }
             }
         }
     }
-    (parent, depth)
+    (parent, depth, piece)
 }
+
+/// A dual tree: each triangle's parent, depth and root (one root for each piece).
+type DualTree = (Vec<usize>, Vec<u32>, Vec<usize>);
