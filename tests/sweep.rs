@@ -125,13 +125,18 @@ fn what_is_played_of_random_icon_pairs_stays_clean() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// What a player plays of one pair of `tests/corpus` (folder/file.svg each), written with
+/// What a player plays of one pair of files in the repository's folder `dir`, written with
 /// the command line's defaults; the pair must morph.
-fn played(a: &str, b: &str) -> svgmorph::quality::Measures {
-    let file = |f: &str| common::data(&format!("tests/corpus/{f}"));
+fn played_in(dir: &str, a: &str, b: &str) -> svgmorph::quality::Measures {
+    let file = |f: &str| common::data(&format!("{dir}/{f}"));
     sweep::run(&file(a), &file(b))
         .played
         .unwrap_or_else(|e| panic!("{a} -> {b}: {e}"))
+}
+
+/// [`played_in`] for a pair of `tests/corpus` (folder/file.svg each).
+fn played(a: &str, b: &str) -> svgmorph::quality::Measures {
+    played_in("tests/corpus", a, b)
 }
 
 /// [`played`] for a pair of `tests/corpus/icons`.
@@ -178,13 +183,11 @@ fn a_part_round_a_core_ring_grows_from_both_sides_of_its_slit_alike() {
     // outer ring is farthest from the pill beside the slit. Split there, almost all of the
     // button was matched with the first half of the pill: the pill's far end slid round to
     // the slit, cutting across the core (0.953 as played).
-    let file = |f: &str| common::data(&format!("tests/data/{f}"));
-    let m = sweep::run(
-        &file("mdi-toggle-switch.svg"),
-        &file("bootstrap-fast-forward-btn-fill.svg"),
-    )
-    .played
-    .expect("toggle-switch -> fast-forward-btn-fill");
+    let m = played_in(
+        "tests/data",
+        "mdi-toggle-switch.svg",
+        "bootstrap-fast-forward-btn-fill.svg",
+    );
     clean(&m, "toggle-switch -> fast-forward-btn-fill");
     ends_within(&m, 0.002, "toggle-switch -> fast-forward-btn-fill");
 }
@@ -196,13 +199,11 @@ fn a_part_whose_outline_touches_itself_has_depth_paths_through_the_touch_point()
     // pieces that share a point, and a vertex of one had no path to its foot on C_in in the
     // other. Without depth paths the part sank by boundary paths that bared the core (0.950
     // as played).
-    let file = |f: &str| common::data(&format!("tests/data/{f}"));
-    let m = sweep::run(
-        &file("bootstrap-x-circle-fill.svg"),
-        &file("simple-icons-serverless.svg"),
-    )
-    .played
-    .expect("x-circle-fill -> serverless");
+    let m = played_in(
+        "tests/data",
+        "bootstrap-x-circle-fill.svg",
+        "simple-icons-serverless.svg",
+    );
     clean(&m, "x-circle-fill -> serverless");
     ends_within(&m, 0.002, "x-circle-fill -> serverless");
 }
