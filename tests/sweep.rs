@@ -209,6 +209,23 @@ fn a_part_whose_outline_touches_itself_has_depth_paths_through_the_touch_point()
 }
 
 #[test]
+fn a_hole_in_a_pocket_of_a_growing_part_keeps_the_part_off_the_core() {
+    // Octicons' iterations (a ring open at an arrow) into Bootstrap's slashed square: the part
+    // is the square round the whole ring, and the slash, a hole in it, lies in the ring's
+    // pocket, which opens away from it. Every straight slit from the slash to the square
+    // crossed the ring (the core): the part's outline crossed itself, it could not be
+    // triangulated, and it grew by straight paths across the core (0.113 as played). The slit
+    // bends out through the pocket's mouth instead.
+    let m = played_in(
+        "tests/data",
+        "octicons-iterations-24.svg",
+        "bootstrap-slash-square-fill.svg",
+    );
+    clean(&m, "iterations-24 -> slash-square-fill");
+    ends_within(&m, 0.002, "iterations-24 -> slash-square-fill");
+}
+
+#[test]
 fn a_c_out_cut_short_at_a_touch_point_is_tried_again_to_the_pass_into_c_in() {
     // Tabler's rounded square round a chevron into Heroicons' battery: a part's outline
     // passes v_I1 twice (a hole joined at a point of the core ring), and its C_out, ended at

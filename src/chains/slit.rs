@@ -396,10 +396,30 @@ pub(super) fn splice_holes(
         let mut cheapest = pairs[..take].to_vec();
         cheapest.sort_by(|a, b| a.0.total_cmp(&b.0));
         let others = &holes[k..];
-        let (ci, hj, f) = cheapest
-            .iter()
-            .find(|&&(_, _, i, j, f)| clear_of_chain(f.unwrap_or(chain[i]), h[j], &chain, others))
-            .map_or((i0, j0, None), |&(_, _, i, j, f)| (i, j, f));
+        let clear = |&&(_, _, i, j, f): &&(f64, f64, usize, usize, Option<Point>)| {
+            clear_of_chain(f.unwrap_or(chain[i]), h[j], &chain, others)
+        };
+        // A straight slit that crosses the core (a hole in a pocket of the part that opens
+        // away from it) would let the part cross the core as it grows: one that bends round
+        // the core is taken instead, where there is one.
+        let off_core = |&&(_, _, i, j, f): &&(f64, f64, usize, usize, Option<Point>)| {
+            core.windows(2).all(|w| {
+                !crate::geometry::polygon::segments_cross(f.unwrap_or(chain[i]), h[j], w[0], w[1])
+            })
+        };
+        let straight = cheapest.iter().find(|c| clear(c) && off_core(c));
+        let (ci, hj, f, bends) = match straight {
+            Some(&(_, _, i, j, f)) => (i, j, f, Vec::new()),
+            None => match bent_slit(&chain, core, &h, others) {
+                Some((i, j, bends)) => (i, j, None, bends),
+                None => cheapest
+                    .iter()
+                    .find(clear)
+                    .map_or((i0, j0, None, Vec::new()), |&(_, _, i, j, f)| {
+                        (i, j, f, Vec::new())
+                    }),
+            },
+        };
         let ci = match f {
             Some(f) => {
                 chain.insert(ci + 1, f);
@@ -408,11 +428,76 @@ pub(super) fn splice_holes(
             None => ci,
         };
         let mut out = chain[..=ci].to_vec();
+        out.extend_from_slice(&bends);
         out.extend((0..=h.len()).map(|k| h[(hj + k) % h.len()]));
+        out.extend(bends.iter().rev());
         out.extend_from_slice(&chain[ci..]);
         chain = out;
     }
     chain
+}
+
+/// How many vertices of the chain, and of the hole, [`bent_slit`] tries slits between (spread
+/// evenly along each).
+const BENT_TRIES: (usize, usize) = (64, 16);
+
+/// The shortest slit from an interior vertex `i` of the open `chain` (C_out) to a vertex `j`
+/// of the hole `h` that keeps inside the part the chain and `core` (its C_in, from the same
+/// v_I0 to the same v_I1) bound, clear of the chain, the core and the `holes`: a shortest
+/// path inside the part, bent round the corners it passes, each bend moved off its corner by a
+/// ten-thousandth of the chain's size. `(i, j, bends)`; `None` where no such path is clear.
+fn bent_slit(
+    chain: &[Point],
+    core: &[Point],
+    h: &[Point],
+    holes: &[Ring],
+) -> Option<(usize, usize, Vec<Point>)> {
+    use crate::geometry::geodesic::Triangulation;
+    use crate::geometry::polygon::{bbox, chain_length, segments_cross};
+    let (first, last) = (chain.first()?, chain.last()?);
+    let (c0, c1) = (core.first()?, core.last()?);
+    let size = bbox(chain.iter())?;
+    let (eps, near) = (1e-4 * size.width().hypot(size.height()), 1e-9);
+    let back: Vec<Point> = if first.distance(*c0) <= near && last.distance(*c1) <= near {
+        core.iter().rev().copied().collect()
+    } else if first.distance(*c1) <= near && last.distance(*c0) <= near {
+        core.to_vec()
+    } else {
+        return None;
+    };
+    let mut ring = chain.to_vec();
+    ring.extend_from_slice(&back[1..back.len().saturating_sub(1)]);
+    let tri = Triangulation::new(&ring)?;
+    let spread = |n: usize, most: usize| (0..most.min(n)).map(move |k| k * n / most.min(n));
+    let mut best: Option<(f64, usize, usize, Vec<Point>)> = None;
+    for i in spread(chain.len() - 2, BENT_TRIES.0).map(|k| k + 1) {
+        for j in spread(h.len(), BENT_TRIES.1) {
+            let Some(mut path) = tri.shortest_path_from_vertex(i, h[j]) else {
+                continue;
+            };
+            for k in 1..path.len().saturating_sub(1) {
+                let out = path[k] - path[k - 1].midpoint(path[k + 1]);
+                if out.hypot() > 0.0 {
+                    path[k] += out / out.hypot() * eps;
+                }
+            }
+            let len = chain_length(&path);
+            if best.as_ref().is_some_and(|b| b.0 <= len) {
+                continue;
+            }
+            let clear = path.windows(2).all(|w| {
+                clear_of_chain(w[0], w[1], chain, holes)
+                    && core
+                        .windows(2)
+                        .all(|c| !segments_cross(w[0], w[1], c[0], c[1]))
+            });
+            if clear {
+                let bends = path[1..path.len() - 1].to_vec();
+                best = Some((len, i, j, bends));
+            }
+        }
+    }
+    best.map(|(_, i, j, bends)| (i, j, bends))
 }
 
 /// The unit vector from the point of the polyline `core` nearest to `q` towards `q` (`None`

@@ -229,3 +229,46 @@ fn a_slit_never_runs_through_another_hole() {
     let ring = slit_open(&outline, &holes, &core).unwrap();
     no_vertex_inside_an_edge(&ring);
 }
+
+/// A box with a small hole, laid over a thick C whose pocket holds the hole and opens to the
+/// box only through a long channel two tenths wide: the destination, and the source inside
+/// it on its bottom edge.
+fn box_over_a_c_with_a_hole_in_its_pocket() -> (crate::geometry::Region, crate::geometry::Region) {
+    let pts = |v: &[(f64, f64)]| -> Ring { v.iter().map(|&(x, y)| Point::new(x, y)).collect() };
+    let c = pts(&[
+        (2.0, 0.0),
+        (9.5, 0.0),
+        (9.5, 2.9),
+        (7.0, 2.9),
+        (7.0, 1.0),
+        (3.0, 1.0),
+        (3.0, 5.0),
+        (7.0, 5.0),
+        (7.0, 3.1),
+        (9.5, 3.1),
+        (9.5, 6.0),
+        (2.0, 6.0),
+    ]);
+    let outer = rect(0.0, 0.0, 10.0, 10.0).remove(0).remove(0);
+    let mut hole = rect(4.0, 3.8, 5.5, 4.6).remove(0).remove(0);
+    hole.reverse();
+    (vec![vec![c]], vec![vec![outer, hole]])
+}
+
+#[test]
+fn a_hole_in_a_pocket_of_the_part_is_spliced_in_along_a_slit_bent_round_the_core() {
+    // Every straight slit from the hole to the box crosses the C (the core): the part's ring
+    // crossed itself there, and the part grew across the core. The slit taken bends through
+    // the channel.
+    let (source, destination) = box_over_a_c_with_a_hole_in_its_pocket();
+    let l = layout(&overlap(&source, &destination)).unwrap();
+    let grown = l.parts.iter().find(|p| p.kind == PartKind::Grown).unwrap();
+    let ring = crate::distance::part_ring(grown);
+    assert_eq!(
+        crate::geometry::polygon::crossings(std::slice::from_ref(&ring)),
+        0
+    );
+    // Out of the pocket through the channel, not across a wall: a slit vertex in the channel.
+    let in_channel = |p: &Point| (6.99..=9.51).contains(&p.x) && (2.89..=3.11).contains(&p.y);
+    assert!(grown.c_out.iter().any(in_channel), "{:?}", grown.c_out);
+}
