@@ -572,14 +572,33 @@ fn find_jump(
 ) -> Option<(f64, Frame, Frame)> {
     let (mut lo, mut hi) = (x0, x1);
     let (mut flo, mut fhi) = (f0.clone(), f1.clone());
-    for _ in 0..JUMP_STEPS {
+    // Each halving needs the morph at the middle, one after the other: the middle of the
+    // half the last step kept is worked out beside it, on the other core, and is the next
+    // middle whenever the jump lies on the same side again.
+    let mut ahead: Option<(f64, Frame)> = None;
+    let mut kept_low = true;
+    for step in 0..JUMP_STEPS {
         // Ends already within the tolerance hold no jump worth two keyframes.
         if apart(&flo, &fhi) <= tol {
             return None;
         }
         let mid = 0.5 * (lo + hi);
-        let fm = at(mid);
-        if apart(&flo, &fm) >= apart(&fm, &fhi) {
+        let fm = match ahead.take() {
+            Some((x, f)) if x == mid => f,
+            _ if step + 1 < JUMP_STEPS => {
+                let next = if kept_low {
+                    0.5 * (lo + mid)
+                } else {
+                    0.5 * (mid + hi)
+                };
+                let (fm, fnext) = rayon::join(|| at(mid), || at(next));
+                ahead = Some((next, fnext));
+                fm
+            }
+            _ => at(mid),
+        };
+        kept_low = apart(&flo, &fm) >= apart(&fm, &fhi);
+        if kept_low {
             (hi, fhi) = (mid, fm);
         } else {
             (lo, flo) = (mid, fm);
