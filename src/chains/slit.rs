@@ -395,31 +395,12 @@ pub(super) fn splice_holes(
         pairs.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0));
         let mut cheapest = pairs[..take].to_vec();
         cheapest.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let others = &holes[k..];
-        let clear = |&&(_, _, i, j, f): &&(f64, f64, usize, usize, Option<Point>)| {
-            clear_of_chain(f.unwrap_or(chain[i]), h[j], &chain, others)
-        };
-        // A straight slit that crosses the core (a hole in a pocket of the part that opens
-        // away from it) would let the part cross the core as it grows: one that bends round
-        // the core is taken instead, where there is one.
-        let off_core = |&&(_, _, i, j, f): &&(f64, f64, usize, usize, Option<Point>)| {
-            core.windows(2).all(|w| {
-                !crate::geometry::polygon::segments_cross(f.unwrap_or(chain[i]), h[j], w[0], w[1])
-            })
-        };
-        let straight = cheapest.iter().find(|c| clear(c) && off_core(c));
-        let (ci, hj, f, bends) = match straight {
-            Some(&(_, _, i, j, f)) => (i, j, f, Vec::new()),
-            None => match bent_slit(&chain, core, &h, others) {
-                Some((i, j, bends)) => (i, j, None, bends),
-                None => cheapest
-                    .iter()
-                    .find(clear)
-                    .map_or((i0, j0, None, Vec::new()), |&(_, _, i, j, f)| {
-                        (i, j, f, Vec::new())
-                    }),
-            },
-        };
+        let (ci, hj, f, bends) = choose_slit(&chain, &h, &holes[k..], core, &cheapest).unwrap_or((
+            i0,
+            j0,
+            None,
+            Vec::new(),
+        ));
         let ci = match f {
             Some(f) => {
                 chain.insert(ci + 1, f);
@@ -435,6 +416,43 @@ pub(super) fn splice_holes(
         chain = out;
     }
     chain
+}
+
+/// A slit candidate of [`splice_holes`]: (cost, length, chain vertex or edge, hole vertex, the
+/// point on the edge).
+type SlitCandidate = (f64, f64, usize, usize, Option<Point>);
+
+/// The slit [`splice_holes`] takes from the `cheapest` candidates between `chain` and the hole
+/// `h`: the first clear of the chain, the `holes` and the core; else one bent round the core
+/// ([`bent_slit`]); else the first clear of the chain and the holes. (chain vertex or edge,
+/// hole vertex, the point on the edge, the bends.)
+///
+/// A straight slit that crosses the core (a hole in a pocket of the part that opens away from
+/// it) would let the part cross the core as it grows.
+#[allow(clippy::type_complexity)]
+fn choose_slit(
+    chain: &[Point],
+    h: &[Point],
+    holes: &[Ring],
+    core: &[Point],
+    cheapest: &[SlitCandidate],
+) -> Option<(usize, usize, Option<Point>, Vec<Point>)> {
+    use crate::geometry::polygon::segments_cross;
+    let clear = |&(_, _, i, j, f): &SlitCandidate| {
+        clear_of_chain(f.unwrap_or(chain[i]), h[j], chain, holes)
+    };
+    let off_core = |&(_, _, i, j, f): &SlitCandidate| {
+        core.windows(2)
+            .all(|w| !segments_cross(f.unwrap_or(chain[i]), h[j], w[0], w[1]))
+    };
+    if let Some(&(_, _, i, j, f)) = cheapest.iter().find(|c| clear(c) && off_core(c)) {
+        return Some((i, j, f, Vec::new()));
+    }
+    if let Some((i, j, bends)) = bent_slit(chain, core, h, holes) {
+        return Some((i, j, None, bends));
+    }
+    let &(_, _, i, j, f) = cheapest.iter().find(|c| clear(c))?;
+    Some((i, j, f, Vec::new()))
 }
 
 /// How many vertices of the chain, and of the hole, [`bent_slit`] tries slits between (spread

@@ -263,7 +263,8 @@ fn a_hole_in_a_pocket_of_the_part_is_spliced_in_along_a_slit_bent_round_the_core
     let (source, destination) = box_over_a_c_with_a_hole_in_its_pocket();
     let l = layout(&overlap(&source, &destination)).unwrap();
     let grown = l.parts.iter().find(|p| p.kind == PartKind::Grown).unwrap();
-    let ring = crate::distance::part_ring(grown);
+    let mut ring = grown.c_out.clone();
+    ring.extend(grown.c_in[1..grown.c_in.len() - 1].iter().rev());
     assert_eq!(
         crate::geometry::polygon::crossings(std::slice::from_ref(&ring)),
         0
