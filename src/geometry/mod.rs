@@ -9,6 +9,7 @@ pub(crate) mod boolean;
 pub(crate) mod centre;
 pub(crate) mod flatten;
 pub(crate) mod geodesic;
+pub(crate) mod grid;
 pub(crate) mod polygon;
 pub(crate) mod resample;
 pub(crate) mod similarity;

@@ -238,9 +238,33 @@ pub(crate) fn crossing_pairs_within(
         from: e.from as usize,
         to: e.to as usize,
     };
+    let neighbours = |ea: &Edge, eb: &Edge| {
+        ea.ring == eb.ring && ((ea.k + 1) % ea.n == eb.k || (eb.k + 1) % ea.n == ea.k)
+    };
+    if cap == usize::MAX && edges.len() >= GRID_FROM && sweep_density(&edges) > GRID_DENSITY {
+        // All of them: found on a grid, then put in the order the sweep finds them in (by
+        // where their boxes start in the sweep's axes, ties by index).
+        let key = |i: usize| (ordered_bits(edges[i].x0), i);
+        let mut found: Vec<((u64, usize), (u64, usize))> = Vec::new();
+        super::grid::overlapping_pairs(
+            &edges,
+            |e| (e.item.a, e.item.b),
+            |i, j| {
+                let (ea, eb) = (&edges[i].item, &edges[j].item);
+                if !neighbours(ea, eb) && segments_cross_eps(ea.a, ea.b, eb.a, eb.b, tol) {
+                    found.push((key(i).min(key(j)), key(i).max(key(j))));
+                }
+            },
+        );
+        found.sort_unstable();
+        return found
+            .into_iter()
+            .map(|((_, i), (_, j))| (as_ref(&edges[i].item), as_ref(&edges[j].item)))
+            .collect();
+    }
     let mut found = Vec::new();
     sweep_pairs(edges, |ea, eb| {
-        if ea.ring == eb.ring && ((ea.k + 1) % ea.n == eb.k || (eb.k + 1) % ea.n == ea.k) {
+        if neighbours(ea, eb) {
             return ControlFlow::Continue(());
         }
         if segments_cross_eps(ea.a, ea.b, eb.a, eb.b, tol) {
@@ -252,6 +276,33 @@ pub(crate) fn crossing_pairs_within(
         ControlFlow::Continue(())
     });
     found
+}
+
+/// From how many edges [`crossing_pairs_within`] may find all crossings on a grid instead of
+/// by the sweep: a sweep along one axis compares each edge with every edge whose box starts
+/// beside it along that axis, which on a drawing of many outlines one above another is many.
+const GRID_FROM: usize = 256;
+
+/// The [`sweep_density`] above which [`crossing_pairs_within`] finds all crossings on a grid:
+/// a single outline has 2 to 3 (the sweep is quicker there), a line of lettering under a
+/// drawing 17.
+const GRID_DENSITY: f64 = 6.0;
+
+/// How many edges a line across the sweep's axis meets on average: their boxes' lengths
+/// along it, added up, over the span of them all. The sweep compares each edge with about
+/// that many.
+fn sweep_density<T>(edges: &[Swept<T>]) -> f64 {
+    let (mut lo, mut hi, mut sum) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
+    for e in edges {
+        lo = lo.min(e.x0);
+        hi = hi.max(e.x1);
+        sum += e.x1 - e.x0;
+    }
+    if hi > lo {
+        sum / (hi - lo)
+    } else {
+        0.0
+    }
 }
 
 /// An edge's box in the sweep's own axes ([`sweep_axes`]), with what the caller keeps of it.
@@ -533,5 +584,37 @@ mod tests {
             Point::new(0.0, 1.0),
         ];
         assert_eq!(crossings(&[ring]), 0);
+    }
+
+    proptest::proptest! {
+        /// All the crossings of many edges are found on a grid, in the order the sweep finds
+        /// them in (which the frame repair moves vertices in): rings of random walks on whole
+        /// numbers, crossing, touching and running along each other.
+        #[test]
+        fn the_grid_finds_the_crossings_the_sweep_finds_in_its_order(
+            walks in proptest::collection::vec(
+                ((0i32..40, 0i32..40), proptest::collection::vec((-3i32..=3, -3i32..=3), 60..140)),
+                2..5,
+            ),
+        ) {
+            let rings: Vec<Ring> = walks
+                .iter()
+                .map(|((x, y), steps)| {
+                    let mut p = Point::new(*x as f64, *y as f64);
+                    let mut ring = vec![p];
+                    for (dx, dy) in steps {
+                        p += Vec2::new(*dx as f64, *dy as f64);
+                        ring.push(p);
+                    }
+                    ring
+                })
+                .collect();
+            proptest::prop_assume!(rings.iter().map(Vec::len).sum::<usize>() >= GRID_FROM);
+            let tol = rounding_tolerance(rings.iter().flatten());
+            // Capped below everything, the sweep finds them all the same.
+            let swept = crossing_pairs_within(&rings, tol, usize::MAX - 1);
+            proptest::prop_assert!(!swept.is_empty());
+            proptest::prop_assert_eq!(crossing_pairs_within(&rings, tol, usize::MAX), swept);
+        }
     }
 }
