@@ -555,14 +555,14 @@ type Frame = Vec<Vec<Ring>>;
 /// A half interval that strays more than this share of its whole is searched for a jump.
 const JUMP_SHARE: f64 = 0.45;
 
-/// Bisection steps of a jump search: the instant is found to 2^−20 of the interval, less than
-/// 10^−6 even of the whole animation (key times are written to 10^−6).
-const JUMP_STEPS: usize = 20;
+/// Bisection steps of a jump search: the instant is found to 2^−24 of the interval (key times
+/// are written to 10^−6).
+const JUMP_STEPS: usize = 24;
 
 /// Where the morph `at` jumps inside [x0, x1], whose keyframes are `f0` and `f1`: the instant,
 /// and the frames just before and just after it. The interval is halved towards the half
 /// whose ends lie farther apart (the largest distance a vertex moves between them) until it
-/// is 2^−20 as wide; if the frames on either side still lie more than `tol` apart, that is a
+/// is 2^−24 as wide; if the frames on either side still lie more than `tol` apart, that is a
 /// jump. Once the ends lie within `tol` there is none: the search stops.
 fn find_jump(
     at: &(impl Fn(f64) -> Vec<Vec<Ring>> + Sync),
