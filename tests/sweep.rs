@@ -226,6 +226,19 @@ fn a_hole_in_a_pocket_of_a_growing_part_keeps_the_part_off_the_core() {
 }
 
 #[test]
+fn holes_that_touch_at_corners_are_joined_where_their_corners_nest() {
+    // Octicons' stop sign into MDI's zipped folder: the zip is one hole that touches itself
+    // at the corners of its teeth, and it touches the ring already opened there. Joined at
+    // the first pass of the point, not the one whose corner holds the hole's, the part's
+    // outline crossed itself at the corner: earcut covered four teeth with triangles, the
+    // part had no depth paths, and it grew by projection paths that folded (125 crossing
+    // instants, fold 2.9 % as played).
+    let m = played_in("tests/data", "octicons-stop-24.svg", "mdi-folder-zip.svg");
+    clean(&m, "stop-24 -> folder-zip");
+    ends_within(&m, 0.002, "stop-24 -> folder-zip");
+}
+
+#[test]
 fn a_c_out_cut_short_at_a_touch_point_is_tried_again_to_the_pass_into_c_in() {
     // Tabler's rounded square round a chevron into Heroicons' battery: a part's outline
     // passes v_I1 twice (a hole joined at a point of the core ring), and its C_out, ended at

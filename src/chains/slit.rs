@@ -68,10 +68,30 @@ pub(super) fn slit_open(
         // A hole that touches the ring so far (another hole of the part, where two pieces of
         // the core touch) is joined there, by a slit of no length: the point is a pinch of
         // the core, where cutting apart can start.
-        let touching = (0..ring.len()).find_map(|i| {
+        // Where the ring or the hole passes the point more than once (holes that touch each
+        // other at corners), the passes whose corners nest: the hole's edges there inside the
+        // ring's corner, the ring's outside the hole's. Joined at another, the ring would
+        // cross itself there.
+        let m = h.len();
+        let hr = &h;
+        let meeting = |i: usize| {
             let at = key(ring[i]);
-            h.iter().position(|q| key(*q) == at).map(|j| (i, j))
-        });
+            (0..m)
+                .filter(move |&j| key(hr[j]) == at)
+                .map(move |j| (i, j))
+        };
+        let nests = |&(i, j): &(usize, usize)| {
+            let r = ring.len();
+            let (before, after) = (ring[(i + r - 1) % r], ring[(i + 1) % r]);
+            in_corner(&ring, i, h[(j + 1) % m])
+                && in_corner(&ring, i, h[(j + m - 1) % m])
+                && !in_corner(&h, j, before)
+                && !in_corner(&h, j, after)
+        };
+        let touching = (0..ring.len())
+            .flat_map(meeting)
+            .find(nests)
+            .or_else(|| (0..ring.len()).find_map(|i| meeting(i).next()));
         if let Some((i, j)) = touching {
             let mut out = ring[..=i].to_vec();
             out.extend((1..=h.len()).map(|m| h[(j + m) % h.len()]));

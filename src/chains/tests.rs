@@ -273,3 +273,35 @@ fn a_hole_in_a_pocket_of_the_part_is_spliced_in_along_a_slit_bent_round_the_core
     let in_channel = |p: &Point| (6.99..=9.51).contains(&p.x) && (2.89..=3.11).contains(&p.y);
     assert!(grown.c_out.iter().any(in_channel), "{:?}", grown.c_out);
 }
+
+#[test]
+fn a_hole_touching_the_ring_is_joined_at_the_pass_whose_corner_holds_it() {
+    // A box whose left side is core, a triangle hole with a corner at (5, 5), and a hole
+    // of two squares touching at that corner (one ring through it twice). The triangle lies
+    // in the corner between the squares that one pass of the second hole bounds; joined at
+    // the other pass, the ring crosses itself at the point, and earcut covers a hole.
+    let pts = |v: &[(f64, f64)]| -> Ring { v.iter().map(|&(x, y)| Point::new(x, y)).collect() };
+    let outline = pts(&[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]);
+    let triangle = pts(&[(5.0, 5.0), (6.0, 3.5), (6.5, 4.5)]);
+    let eight = pts(&[
+        (3.0, 3.0),
+        (5.0, 3.0),
+        (5.0, 5.0),
+        (7.0, 5.0),
+        (7.0, 7.0),
+        (5.0, 7.0),
+        (5.0, 5.0),
+        (3.0, 5.0),
+    ]);
+    let mut core = HashSet::default();
+    core.insert(edge_key(outline[3], outline[0]));
+    let n = eight.len();
+    for start in 0..n {
+        let turned: Ring = (0..n).map(|k| eight[(start + k) % n]).collect();
+        let ring = slit_open(&outline, &[triangle.clone(), turned], &core).unwrap();
+        assert!(
+            crate::geometry::geodesic::Triangulation::new(&ring).is_some(),
+            "starting at {start}: {ring:?}"
+        );
+    }
+}
