@@ -171,6 +171,14 @@ fn clean(m: &svgmorph::quality::Measures, what: &str) {
     assert!(m.max_fold <= 0.001, "{what}: fold {}", m.max_fold);
 }
 
+/// Plays `a` into `b` (files of `tests/data`) and asserts what is played is clean and both
+/// its ends within 0.2 % of the inputs.
+fn data_plays_clean(a: &str, b: &str) {
+    let m = played_in("tests/data", a, b);
+    clean(&m, &format!("{a} -> {b}"));
+    ends_within(&m, 0.002, &format!("{a} -> {b}"));
+}
+
 /// Plays `a` into `b` (icons of `tests/corpus/icons`) and asserts what is played is clean.
 fn plays_clean(a: &str, b: &str) {
     clean(&played_icons(a, b), &format!("{a} -> {b}"));
@@ -183,13 +191,10 @@ fn a_part_round_a_core_ring_grows_from_both_sides_of_its_slit_alike() {
     // outer ring is farthest from the pill beside the slit. Split there, almost all of the
     // button was matched with the first half of the pill: the pill's far end slid round to
     // the slit, cutting across the core (0.953 as played).
-    let m = played_in(
-        "tests/data",
+    data_plays_clean(
         "mdi-toggle-switch.svg",
         "bootstrap-fast-forward-btn-fill.svg",
     );
-    clean(&m, "toggle-switch -> fast-forward-btn-fill");
-    ends_within(&m, 0.002, "toggle-switch -> fast-forward-btn-fill");
 }
 
 #[test]
@@ -199,13 +204,7 @@ fn a_part_whose_outline_touches_itself_has_depth_paths_through_the_touch_point()
     // pieces that share a point, and a vertex of one had no path to its foot on C_in in the
     // other. Without depth paths the part sank by boundary paths that bared the core (0.950
     // as played).
-    let m = played_in(
-        "tests/data",
-        "bootstrap-x-circle-fill.svg",
-        "simple-icons-serverless.svg",
-    );
-    clean(&m, "x-circle-fill -> serverless");
-    ends_within(&m, 0.002, "x-circle-fill -> serverless");
+    data_plays_clean("bootstrap-x-circle-fill.svg", "simple-icons-serverless.svg");
 }
 
 #[test]
@@ -216,13 +215,10 @@ fn a_hole_in_a_pocket_of_a_growing_part_keeps_the_part_off_the_core() {
     // crossed the ring (the core): the part's outline crossed itself, it could not be
     // triangulated, and it grew by straight paths across the core (0.113 as played). The slit
     // bends out through the pocket's mouth instead.
-    let m = played_in(
-        "tests/data",
+    data_plays_clean(
         "octicons-iterations-24.svg",
         "bootstrap-slash-square-fill.svg",
     );
-    clean(&m, "iterations-24 -> slash-square-fill");
-    ends_within(&m, 0.002, "iterations-24 -> slash-square-fill");
 }
 
 #[test]
@@ -233,9 +229,7 @@ fn holes_that_touch_at_corners_are_joined_where_their_corners_nest() {
     // outline crossed itself at the corner: earcut covered four teeth with triangles, the
     // part had no depth paths, and it grew by projection paths that folded (125 crossing
     // instants, fold 2.9 % as played).
-    let m = played_in("tests/data", "octicons-stop-24.svg", "mdi-folder-zip.svg");
-    clean(&m, "stop-24 -> folder-zip");
-    ends_within(&m, 0.002, "stop-24 -> folder-zip");
+    data_plays_clean("octicons-stop-24.svg", "mdi-folder-zip.svg");
 }
 
 #[test]

@@ -151,6 +151,18 @@ impl Grid {
     }
 }
 
+/// The points of a walk on whole numbers from `start` by `steps` (for the tests of crossings).
+#[cfg(test)]
+pub(crate) fn walk(start: (i32, i32), steps: &[(i32, i32)]) -> Vec<Point> {
+    let mut p = Point::new(start.0 as f64, start.1 as f64);
+    let mut out = vec![p];
+    for &(dx, dy) in steps {
+        p += kurbo::Vec2::new(dx as f64, dy as f64);
+        out.push(p);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -165,15 +177,13 @@ mod tests {
                 1..6,
             ),
         ) {
-            let mut edges: Vec<(Point, Point)> = Vec::new();
-            for ((x, y), steps) in &walks {
-                let mut p = Point::new(*x as f64, *y as f64);
-                for (dx, dy) in steps {
-                    let q = p + kurbo::Vec2::new(*dx as f64, *dy as f64);
-                    edges.push((p, q));
-                    p = q;
-                }
-            }
+            let edges: Vec<(Point, Point)> = walks
+                .iter()
+                .flat_map(|(start, steps)| {
+                    let w = walk(*start, steps);
+                    (1..w.len()).map(move |k| (w[k - 1], w[k])).collect::<Vec<_>>()
+                })
+                .collect();
             let mut seen = Vec::new();
             overlapping_pairs(&edges, |e| *e, |i, j| seen.push((i.min(j), i.max(j))));
             let n = seen.len();

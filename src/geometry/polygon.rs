@@ -599,15 +599,7 @@ mod tests {
         ) {
             let rings: Vec<Ring> = walks
                 .iter()
-                .map(|((x, y), steps)| {
-                    let mut p = Point::new(*x as f64, *y as f64);
-                    let mut ring = vec![p];
-                    for (dx, dy) in steps {
-                        p += Vec2::new(*dx as f64, *dy as f64);
-                        ring.push(p);
-                    }
-                    ring
-                })
+                .map(|(start, steps)| super::super::grid::walk(*start, steps))
                 .collect();
             proptest::prop_assume!(rings.iter().map(Vec::len).sum::<usize>() >= GRID_FROM);
             let tol = rounding_tolerance(rings.iter().flatten());
