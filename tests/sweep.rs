@@ -500,3 +500,22 @@ fn a_part_with_a_hole_round_the_only_core_ring_keeps_the_hole() {
     assert!(m.min_core_coverage >= 0.99, "core {}", m.min_core_coverage);
     assert!(m.max_fold <= 0.05, "fold {}", m.max_fold);
 }
+
+#[test]
+fn a_part_with_a_lobe_hung_on_a_point_its_outline_passes_twice_morphs() {
+    // Simple Icons' HTML Academy shield into Matternet's hexagons: a small part's outline
+    // passes one point twice, and earcut triangulated the lobe between the passes as a piece
+    // of its own that holds only one of them, so the distances inside the part never reached
+    // the lobe. Its depth came out infinite, every grown part's window of time came out NaN,
+    // and the pair was refused (the source off by 1.8 %).
+    data_plays_clean("simple-icons-htmlacademy.svg", "simple-icons-matternet.svg");
+}
+
+#[test]
+fn a_part_in_pieces_that_meet_only_through_others_sinks_by_depth() {
+    // MDI's pencil outline into Octicons' speech bubble: the pencil's part touches itself at
+    // many points, and earcut triangulated it as pieces, some of which meet only by way of
+    // others. Paths were found only between pieces that meet, so depth paths failed and the
+    // part sank by projection paths that cut across the core (0.959 as played).
+    data_plays_clean("mdi-rename-outline.svg", "octicons-chat-24.svg");
+}

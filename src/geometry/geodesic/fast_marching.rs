@@ -21,17 +21,65 @@ impl Triangulation {
     /// the same source: two waves from different sources (two vertices of a C_in) have no
     /// common virtual source, and the point equally far from both corners lies inside the
     /// part, nearer than either source.
+    ///
+    /// Where the triangulation is in pieces that meet at a point the ring passes more than
+    /// once (earcut triangulates the lobe between the passes on its own, round one of them),
+    /// the vertices the wave left unreached are reached from the other passes of such points,
+    /// at their distance, without changing any distance found before.
     pub(crate) fn distances_from(&self, sources: &[usize]) -> Vec<f64> {
         let n = self.pts.len();
-        let mut dist = vec![f64::INFINITY; n];
-        let mut origin = vec![usize::MAX; n];
-        let mut done = vec![false; n];
-        let mut heap = BinaryHeap::new();
+        let mut m = March {
+            dist: vec![f64::INFINITY; n],
+            origin: vec![usize::MAX; n],
+            done: vec![false; n],
+            frozen: Vec::new(),
+            heap: BinaryHeap::new(),
+        };
         for &src in sources {
-            dist[src] = 0.0;
-            origin[src] = src;
-            heap.push(Node(0.0, src));
+            m.dist[src] = 0.0;
+            m.origin[src] = src;
+            m.heap.push(Node(0.0, src));
         }
+        self.march(&mut m, None);
+        if m.dist.iter().all(|d| d.is_finite()) {
+            return m.dist;
+        }
+        let twins = self.twins();
+        m.frozen = m.done.clone();
+        for at in twins.values() {
+            let Some(&near) = at.iter().min_by(|&&x, &&y| m.dist[x].total_cmp(&m.dist[y])) else {
+                continue;
+            };
+            let (d, from) = (m.dist[near], m.origin[near]);
+            if !d.is_finite() {
+                continue;
+            }
+            for &w in at {
+                if m.dist[w].is_finite() {
+                    continue;
+                }
+                m.dist[w] = d;
+                m.origin[w] = from;
+                m.heap.push(Node(d, w));
+            }
+        }
+        self.march(&mut m, Some(&twins));
+        m.dist
+    }
+
+    /// Runs the wave of `m` until its heap is empty; with `twins`, on from each pass of a
+    /// point where pieces meet into the others, and never into a vertex `m.frozen` holds.
+    fn march(&self, m: &mut March, twins: Option<&rustc_hash::FxHashMap<(u64, u64), Vec<usize>>>) {
+        let n = self.pts.len();
+        let March {
+            dist,
+            origin,
+            done,
+            frozen,
+            heap,
+        } = m;
+        let (dist, origin, done, heap) = (&mut *dist, &mut *origin, &mut *done, &mut *heap);
+        let frozen: &[bool] = frozen;
         while let Some(Node(d, v)) = heap.pop() {
             if done[v] || d > dist[v] {
                 continue;
@@ -43,7 +91,7 @@ impl Triangulation {
                          heap: &mut BinaryHeap<Node>,
                          dist: &mut [f64],
                          origin: &mut [usize]| {
-                if nd < dist[w] {
+                if nd < dist[w] && !frozen.get(w).copied().unwrap_or(false) {
                     dist[w] = nd;
                     origin[w] = from;
                     heap.push(Node(nd, w));
@@ -55,9 +103,9 @@ impl Triangulation {
                     relax(
                         w,
                         (d + self.pts[v].distance(self.pts[w]), from),
-                        &mut heap,
-                        &mut dist,
-                        &mut origin,
+                        heap,
+                        dist,
+                        origin,
                     );
                 }
                 continue;
@@ -77,7 +125,14 @@ impl Triangulation {
                             nd = (t, MIXED);
                         }
                     }
-                    relax(b, nd, &mut heap, &mut dist, &mut origin);
+                    relax(b, nd, heap, dist, origin);
+                }
+            }
+            // Where pieces of the triangulation meet at a point the ring passes more than
+            // once, the wave goes on into the other pieces from each pass of it.
+            if let Some(at) = twins.and_then(|t| t.get(&crate::geometry::point_key(self.pts[v]))) {
+                for &w in at.iter().filter(|&&w| w != v) {
+                    relax(w, (d, from), heap, dist, origin);
                 }
             }
             // Dropped neighbours on the ring get their distance from here too.
@@ -86,15 +141,24 @@ impl Triangulation {
                     relax(
                         w,
                         (d + self.pts[v].distance(self.pts[w]), from),
-                        &mut heap,
-                        &mut dist,
-                        &mut origin,
+                        heap,
+                        dist,
+                        origin,
                     );
                 }
             }
         }
-        dist
     }
+}
+
+/// The state of a wave in [`Triangulation::distances_from`].
+struct March {
+    dist: Vec<f64>,
+    origin: Vec<usize>,
+    done: Vec<bool>,
+    /// Vertices whose distances stay as they are (none in the first wave).
+    frozen: Vec<bool>,
+    heap: BinaryHeap<Node>,
 }
 
 /// The origin of a vertex reached by a front that two sources' waves made together.

@@ -13,6 +13,7 @@ mod delaunay;
 mod descent;
 mod fast_marching;
 mod funnel;
+mod pieces;
 #[cfg(test)]
 mod tests;
 mod tree;
@@ -462,78 +463,18 @@ impl Triangulation {
     /// triangles round it: where the ring passes one point twice (the two sides of a slit),
     /// each pass starts on its own side instead of on whichever side locating the point finds.
     ///
-    /// Where the ring touches itself, the triangulation is in pieces that meet at a point:
-    /// from a piece to another the path goes through the point where they meet.
+    /// Where the ring touches itself, the triangulation is in pieces that meet at points:
+    /// from a piece to another the path goes through the points where they meet, by way of
+    /// other pieces where the two do not meet ([`Self::hops`]).
     pub(crate) fn shortest_path_from_vertex(&self, v: usize, q: Point) -> Option<Vec<Point>> {
         let tq = self.locate(q)?;
         let (v_in, pre) = self.anchor(v, v)?;
         let from = self.around[v_in][0];
         let mut path = vec![self.pts[v]];
         path.extend(pre);
-        match self.tree_sleeve(from, tq, usize::MAX) {
-            Ok(mut sleeve) => {
-                self.start_at_last_round(&mut sleeve, v_in);
-                path.extend(self.pull(self.pts[v_in], q, &sleeve)?);
-            }
-            Err(Apart) => {
-                let (at, t_here, t_there) = self.meeting_point(from, tq, self.pts[v_in], q)?;
-                let mut sleeve = self.tree_sleeve(from, t_here, usize::MAX).ok()?;
-                self.start_at_last_round(&mut sleeve, v_in);
-                path.extend(self.pull(self.pts[v_in], at, &sleeve)?);
-                let sleeve = self.tree_sleeve(t_there, tq, usize::MAX).ok()?;
-                path.extend(self.pull(at, q, &sleeve)?);
-            }
-            Err(TooLong) => return None,
-        }
+        path.extend(self.pull_across(from, self.pts[v_in], tq, q, Some(v_in))?);
         path.dedup();
         Some(path)
-    }
-
-    /// Where the pieces of the triangulation meet ([`Meets`]), worked out once.
-    fn meets(&self) -> &Meets {
-        self.meets.get_or_init(|| {
-            let piece = &self.piece;
-            let mut at: rustc_hash::FxHashMap<(u64, u64), Meeting> =
-                rustc_hash::FxHashMap::default();
-            for (w, tris) in self.around.iter().enumerate() {
-                let p = self.pts[w];
-                let e = at
-                    .entry(crate::geometry::point_key(p))
-                    .or_insert_with(|| (p, Vec::new()));
-                for &t in tris {
-                    if e.1.iter().all(|&(_, r)| r != piece[t]) {
-                        e.1.push((t, piece[t]));
-                    }
-                }
-            }
-            let mut points: Vec<Meeting> =
-                at.into_values().filter(|(_, ts)| ts.len() > 1).collect();
-            // In a fixed order, whatever the hash map's.
-            points.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.0.y.total_cmp(&b.0.y)));
-            points
-        })
-    }
-
-    /// A point where the pieces of triangles `here` and `there` meet, with a triangle round it
-    /// in each: of those, the one nearest the way from `p` to `q`.
-    fn meeting_point(
-        &self,
-        here: usize,
-        there: usize,
-        p: Point,
-        q: Point,
-    ) -> Option<(Point, usize, usize)> {
-        let (a, b) = (self.piece[here], self.piece[there]);
-        let in_piece = |ts: &[(usize, usize)], r: usize| {
-            ts.iter().find(|&&(_, piece)| piece == r).map(|&(t, _)| t)
-        };
-        self.meets()
-            .iter()
-            .filter_map(|(m, ts)| Some((*m, in_piece(ts, a)?, in_piece(ts, b)?)))
-            .min_by(|x, y| {
-                let cost = |m: Point| p.distance(m) + m.distance(q);
-                cost(x.0).total_cmp(&cost(y.0))
-            })
     }
 
     /// The shortest path inside the polygon from `p`, a point on the ring's edge from vertex
@@ -557,10 +498,46 @@ impl Triangulation {
     /// The shortest path inside the polygon from `p`, in triangle `tp`, to a point `q` in it.
     fn path_from_triangle(&self, tp: usize, p: Point, q: Point) -> Option<Vec<Point>> {
         let tq = self.locate(q)?;
-        let sleeve = self.tree_sleeve(tp, tq, usize::MAX).ok()?;
-        let mut path = self.pull(p, q, &sleeve)?;
+        let mut path = self.pull_across(tp, p, tq, q, None)?;
         path.dedup();
         Some(path)
+    }
+
+    /// The shortest path from `p` in triangle `from` to `q` in triangle `to`, through the
+    /// points where pieces meet when the two are in different pieces ([`Self::hops`]); its
+    /// first sleeve starts at the last triangle round vertex `round`, when given.
+    fn pull_across(
+        &self,
+        from: usize,
+        p: Point,
+        to: usize,
+        q: Point,
+        round: Option<usize>,
+    ) -> Option<Vec<Point>> {
+        let start = |mut sleeve: Vec<usize>| {
+            if let Some(v) = round {
+                self.start_at_last_round(&mut sleeve, v);
+            }
+            sleeve
+        };
+        match self.tree_sleeve(from, to, usize::MAX) {
+            Ok(sleeve) => self.pull(p, q, &start(sleeve)),
+            Err(Apart) => {
+                let hops = self.hops(from, to, p, q)?;
+                let (first, t_here, _) = hops[0];
+                let sleeve = start(self.tree_sleeve(from, t_here, usize::MAX).ok()?);
+                let mut path = self.pull(p, first, &sleeve)?;
+                for w in hops.windows(2) {
+                    let sleeve = self.tree_sleeve(w[0].2, w[1].1, usize::MAX).ok()?;
+                    path.extend(self.pull(w[0].0, w[1].0, &sleeve)?);
+                }
+                let (last, _, t_there) = hops[hops.len() - 1];
+                let sleeve = self.tree_sleeve(t_there, to, usize::MAX).ok()?;
+                path.extend(self.pull(last, q, &sleeve)?);
+                Some(path)
+            }
+            Err(TooLong) => None,
+        }
     }
 
     /// Drops the triangles of `sleeve` before the last one round vertex `v`.

@@ -360,3 +360,78 @@ fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
     let want = 32f64.sqrt() + 10f64.sqrt();
     assert!((chain_length(&path) - want).abs() < 1e-9, "{path:?}");
 }
+
+#[test]
+fn distances_go_on_into_a_piece_that_touches_at_a_point_the_ring_passes_twice() {
+    // The two squares of the test above: the ring passes (4, 4) as vertices 2 and 6, and the
+    // second square's triangles hold only vertex 6 of the two.
+    let ring: Vec<Point> = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 4.0),
+        (8.0, 4.0),
+        (8.0, 8.0),
+        (4.0, 8.0),
+        (4.0, 4.0),
+        (0.0, 4.0),
+    ]
+    .iter()
+    .map(|&(x, y)| Point::new(x, y))
+    .collect();
+    let t = Triangulation::new(&ring).expect("triangulates");
+    let d = t.distances_from(&[0]);
+    // Every vertex is reached, the far square through the shared corner (4, 4).
+    let want = [
+        0.0,
+        4.0,
+        32f64.sqrt(),
+        32f64.sqrt() + 4.0,
+        2.0 * 32f64.sqrt(),
+    ];
+    for (i, w) in [0, 1, 2, 3, 4].into_iter().zip(want) {
+        assert!((d[i] - w).abs() < 1e-9, "vertex {i}: {d:?}");
+    }
+    assert!((d[6] - 32f64.sqrt()).abs() < 1e-9, "{d:?}");
+    assert!((d[5] - d[3]).abs() < 1e-9, "{d:?}");
+}
+
+#[test]
+fn a_path_between_pieces_that_do_not_meet_goes_through_the_pieces_between() {
+    // Three 4 × 4 squares corner to corner along the diagonal, one ring passing (4, 4) and
+    // (8, 8) twice each: the first and the last square share no point, so a path between
+    // them goes through the middle square, in by (4, 4) and out by (8, 8).
+    let ring: Vec<Point> = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 4.0),
+        (8.0, 4.0),
+        (8.0, 8.0),
+        (12.0, 8.0),
+        (12.0, 12.0),
+        (8.0, 12.0),
+        (8.0, 8.0),
+        (4.0, 8.0),
+        (4.0, 4.0),
+        (0.0, 4.0),
+    ]
+    .iter()
+    .map(|&(x, y)| Point::new(x, y))
+    .collect();
+    let t = Triangulation::new(&ring).expect("triangulates");
+    let q = Point::new(11.0, 10.0);
+    let want = 2.0 * 32f64.sqrt() + 13f64.sqrt();
+    for path in [
+        t.shortest_path_from_vertex(0, q),
+        t.shortest_path_from_edge(0, Point::new(0.0, 0.0), q),
+        t.shortest_path_between(Point::new(0.0, 0.0), q),
+    ] {
+        let path = path.expect("a path through the middle square");
+        assert!(path.contains(&Point::new(4.0, 4.0)), "{path:?}");
+        assert!(path.contains(&Point::new(8.0, 8.0)), "{path:?}");
+        assert!((chain_length(&path) - want).abs() < 1e-9, "{path:?}");
+    }
+    // The distances reach every vertex, the last square through both corners.
+    let d = t.distances_from(&[0]);
+    assert!(d.iter().all(|d| d.is_finite()), "{d:?}");
+    assert!((d[6] - (3.0 * 32f64.sqrt())).abs() < 1e-9, "{d:?}");
+}

@@ -1,4 +1,5 @@
-//! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey),
+//! Draws the rings of a morph at time t, each ring in its own colour, over the core (grey;
+//! the frame's fill light blue over it, so bare core shows plain grey),
 //! within a window: for looking at where in-between outlines meet. Where the rings' winding
 //! number is neither 0 nor the fill's sign (a fold) is filled red, on a 400-row grid of the
 //! window, and the frame's area and exact fold area are printed.
@@ -49,6 +50,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for r in m.overlap().core.iter().flatten() {
         s += &poly(r, "#ddd", "none");
     }
+    // The frame filled (nonzero, as the written file is) in a light blue over the core:
+    // bare core shows plain grey.
+    let d: String = m
+        .rings_at(t)
+        .iter()
+        .filter(|r| !r.is_empty())
+        .map(|r| {
+            let pts: Vec<String> = r.iter().map(|p| format!("{:.3},{:.3}", p.x, p.y)).collect();
+            format!("M{}Z", pts.join(" "))
+        })
+        .collect();
+    s += &format!("<path d=\"{d}\" fill=\"rgba(0,120,255,0.25)\" fill-rule=\"nonzero\"/>");
     let colours = [
         "red", "blue", "green", "orange", "purple", "brown", "magenta", "teal",
     ];
