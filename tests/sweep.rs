@@ -519,3 +519,30 @@ fn a_part_in_pieces_that_meet_only_through_others_sinks_by_depth() {
     // part sank by projection paths that cut across the core (0.959 as played).
     data_plays_clean("mdi-rename-outline.svg", "octicons-chat-24.svg");
 }
+
+#[test]
+fn a_lobe_hung_on_a_point_passed_twice_is_not_cut_off_as_the_morph_starts() {
+    // Bootstrap's turn-right sign into Simple Icons' Interaction Design Foundation logo: a
+    // part that sinks has a lobe hung on a point its outline passes twice. Its depth paths
+    // barely move at the start, but the two passes of the point part by a hair, their edges
+    // cross, and the repair of small loops took the lobe for one and pulled it to the
+    // crossing at once: a vertex leapt 1.6 units between t = 0 and t = 0.00001 and the lobe
+    // lay folded over the fill (0.7 % of the area) from then on.
+    let file = |f: &str| common::data(&format!("tests/data/{f}"));
+    let a = svgmorph::input::load(&file("bootstrap-sign-turn-right-fill.svg")).unwrap();
+    let mut b =
+        svgmorph::input::load(&file("simple-icons-interactiondesignfoundation.svg")).unwrap();
+    svgmorph::input::place(&a, &mut b);
+    let m = svgmorph::Morph::new(&a.region, &b.region, &svgmorph::Options::default()).unwrap();
+    let (start, soon) = (m.rings_at(0.0), m.rings_at(1e-5));
+    let leap = start
+        .iter()
+        .zip(&soon)
+        .flat_map(|(r, s)| r.iter().zip(s).map(|(p, q)| p.distance(*q)))
+        .fold(0.0, f64::max);
+    assert!(leap < 0.01, "a vertex leaps {leap} as the morph starts");
+    assert!(
+        svgmorph::quality::fold_area(&soon) < 1e-3,
+        "folded as it starts"
+    );
+}

@@ -412,8 +412,9 @@ pub(crate) fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
 /// Cuts small loops out of an open chain: where edge i crosses a later edge j and the loop
 /// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
 /// point. The end points never move and the vertex count stays. A chain with more than 64
-/// crossings is tangled, not folded, and is left as it is.
-pub(crate) fn cut_loops(chain: &mut [Point], max_span: usize) {
+/// crossings is tangled, not folded, and is left as it is. Loops for which `kept(i, j)` holds
+/// are not cut.
+pub(crate) fn cut_loops(chain: &mut [Point], max_span: usize, kept: impl Fn(usize, usize) -> bool) {
     let n = chain.len();
     if n < 4 {
         return;
@@ -428,7 +429,7 @@ pub(crate) fn cut_loops(chain: &mut [Point], max_span: usize) {
         };
         let mut loops: Vec<(usize, usize)> = found
             .into_iter()
-            .filter(|&(i, j)| j - i >= 2 && j - i <= max_span)
+            .filter(|&(i, j)| j - i >= 2 && j - i <= max_span && !kept(i, j))
             .collect();
         if loops.is_empty() {
             return;
@@ -561,7 +562,7 @@ mod tests {
                 .count()
         };
         assert_eq!(open_crossings(&chain), 1);
-        cut_loops(&mut chain, 10);
+        cut_loops(&mut chain, 10, |_, _| false);
         assert_eq!(chain.len(), 6);
         assert_eq!(chain[1], p(1.0, 0.0));
         assert_eq!(chain[3], p(1.0, 0.0));

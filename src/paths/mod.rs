@@ -260,7 +260,28 @@ impl PartPaths {
         if u > 0.0 && u < 1.0 {
             self.bend_front(&mut out);
             let span = (out.len() / 3).max(3);
-            crate::geometry::polygon::cut_loops(&mut out, span);
+            // A lobe the outline hangs on a point it passes twice is no loop to cut: its
+            // edges already meet there at the start.
+            let start = self.section_at(match self.kind {
+                PartKind::Absorbed => 0.0,
+                PartKind::Grown => 1.0,
+            });
+            let touched = |i: usize, j: usize| {
+                use crate::geometry::polygon::{nearest_on_segment, segments_cross};
+                let (a, b) = (start[i], start[i + 1]);
+                let (c, d) = (start[j], start[j + 1]);
+                let gap = [
+                    a.distance(nearest_on_segment(a, c, d)),
+                    b.distance(nearest_on_segment(b, c, d)),
+                    c.distance(nearest_on_segment(c, a, b)),
+                    d.distance(nearest_on_segment(d, a, b)),
+                ]
+                .into_iter()
+                .fold(f64::INFINITY, f64::min);
+                let size = a.distance(b).max(c.distance(d));
+                gap <= 1e-9 * size || segments_cross(a, b, c, d)
+            };
+            crate::geometry::polygon::cut_loops(&mut out, span, touched);
         }
         out
     }
