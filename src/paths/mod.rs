@@ -261,13 +261,16 @@ impl PartPaths {
             self.bend_front(&mut out);
             let span = (out.len() / 3).max(3);
             // A lobe the outline hangs on a point it passes twice is no loop to cut: its
-            // edges already meet there at the start.
-            let start = self.section_at(match self.kind {
-                PartKind::Absorbed => 0.0,
-                PartKind::Grown => 1.0,
-            });
+            // edges already meet there at the start (worked out where a loop is found).
+            let start = std::cell::OnceCell::new();
             let touched = |i: usize, j: usize| {
                 use crate::geometry::polygon::{nearest_on_segment, segments_cross};
+                let start = start.get_or_init(|| {
+                    self.section_at(match self.kind {
+                        PartKind::Absorbed => 0.0,
+                        PartKind::Grown => 1.0,
+                    })
+                });
                 let (a, b) = (start[i], start[i + 1]);
                 let (c, d) = (start[j], start[j + 1]);
                 let gap = [
