@@ -409,6 +409,21 @@ pub(crate) fn open_crossings_up_to(chain: &[Point], cap: usize) -> usize {
     chain_crossings(chain, tol, cap).map_or(cap + 1, |f| f.len())
 }
 
+/// The distance between segments `a`–`b` and `c`–`d` (0 where they cross).
+pub(crate) fn segment_gap(a: Point, b: Point, c: Point, d: Point) -> f64 {
+    if segments_cross(a, b, c, d) {
+        return 0.0;
+    }
+    [
+        a.distance(nearest_on_segment(a, c, d)),
+        b.distance(nearest_on_segment(b, c, d)),
+        c.distance(nearest_on_segment(c, a, b)),
+        d.distance(nearest_on_segment(d, a, b)),
+    ]
+    .into_iter()
+    .fold(f64::INFINITY, f64::min)
+}
+
 /// Cuts small loops out of an open chain: where edge i crosses a later edge j and the loop
 /// between them spans at most `max_span` vertices, vertices i+1 ..= j move to the crossing
 /// point. The end points never move and the vertex count stays. A chain with more than 64
@@ -569,6 +584,30 @@ mod tests {
         assert_eq!(chain[0], p(0.0, 0.0));
         assert_eq!(chain[5], p(3.0, -1.0));
         assert_eq!(open_crossings(&chain), 0);
+    }
+
+    #[test]
+    fn the_gap_between_segments_is_zero_where_they_cross_or_touch() {
+        let p = Point::new;
+        // Crossing, touching at an end, meeting end to end, then apart.
+        assert_eq!(
+            segment_gap(p(0.0, 0.0), p(2.0, 2.0), p(0.0, 2.0), p(2.0, 0.0)),
+            0.0
+        );
+        assert_eq!(
+            segment_gap(p(0.0, 0.0), p(2.0, 0.0), p(1.0, 0.0), p(1.0, 3.0)),
+            0.0
+        );
+        assert_eq!(
+            segment_gap(p(0.0, 0.0), p(1.0, 1.0), p(1.0, 1.0), p(2.0, 0.0)),
+            0.0
+        );
+        assert!(
+            (segment_gap(p(0.0, 0.0), p(4.0, 0.0), p(1.0, 1.5), p(3.0, 2.5)) - 1.5).abs() < 1e-12
+        );
+        assert!(
+            (segment_gap(p(0.0, 0.0), p(1.0, 0.0), p(4.0, 4.0), p(4.0, 9.0)) - 5.0).abs() < 1e-12
+        );
     }
 
     #[test]

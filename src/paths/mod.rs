@@ -13,6 +13,7 @@ pub(crate) mod perimeter;
 pub(crate) mod projection;
 
 use crate::chains::PartKind;
+use crate::geometry::polygon::segment_gap;
 use crate::geometry::resample::{cumulative_lengths, point_at};
 use crate::geometry::Point;
 
@@ -249,13 +250,7 @@ impl PartPaths {
             PartKind::Absorbed => t,
             PartKind::Grown => 1.0 - t,
         };
-        let mut out = Vec::with_capacity(self.moving() + 2);
-        out.push(self.v0);
-        match &self.motion {
-            Motion::Each(paths) => out.extend(paths.iter().map(|p| p.at(u))),
-            Motion::Front(front) => front.positions_at(u, &mut out),
-        }
-        out.push(self.v1);
+        let mut out = self.positions_at(u);
         // The end frames are exact by construction; only in-betweens are mended.
         if u > 0.0 && u < 1.0 {
             self.bend_front(&mut out);
@@ -264,28 +259,25 @@ impl PartPaths {
             // edges already meet there at the start (worked out where a loop is found).
             let start = std::cell::OnceCell::new();
             let touched = |i: usize, j: usize| {
-                use crate::geometry::polygon::{nearest_on_segment, segments_cross};
-                let start = start.get_or_init(|| {
-                    self.section_at(match self.kind {
-                        PartKind::Absorbed => 0.0,
-                        PartKind::Grown => 1.0,
-                    })
-                });
+                let start = start.get_or_init(|| self.positions_at(0.0));
                 let (a, b) = (start[i], start[i + 1]);
                 let (c, d) = (start[j], start[j + 1]);
-                let gap = [
-                    a.distance(nearest_on_segment(a, c, d)),
-                    b.distance(nearest_on_segment(b, c, d)),
-                    c.distance(nearest_on_segment(c, a, b)),
-                    d.distance(nearest_on_segment(d, a, b)),
-                ]
-                .into_iter()
-                .fold(f64::INFINITY, f64::min);
-                let size = a.distance(b).max(c.distance(d));
-                gap <= 1e-9 * size || segments_cross(a, b, c, d)
+                segment_gap(a, b, c, d) <= 1e-9 * a.distance(b).max(c.distance(d))
             };
             crate::geometry::polygon::cut_loops(&mut out, span, touched);
         }
+        out
+    }
+
+    /// v_I0, the moving vertices at progress `u` (0 on C_out, 1 on C_in), and v_I1, unmended.
+    fn positions_at(&self, u: f64) -> Vec<Point> {
+        let mut out = Vec::with_capacity(self.moving() + 2);
+        out.push(self.v0);
+        match &self.motion {
+            Motion::Each(paths) => out.extend(paths.iter().map(|p| p.at(u))),
+            Motion::Front(front) => front.positions_at(u, &mut out),
+        }
+        out.push(self.v1);
         out
     }
 }
