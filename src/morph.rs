@@ -505,7 +505,6 @@ fn windows(parts: &[Part], choices: &[Choice]) -> Vec<(f64, f64)> {
         .zip(choices)
         .filter(|(p, _)| p.kind == PartKind::Grown)
         .map(|(_, c)| c.depth)
-        .filter(|d| d.is_finite())
         .fold(0.0f64, f64::max);
     parts
         .iter()
@@ -513,9 +512,7 @@ fn windows(parts: &[Part], choices: &[Choice]) -> Vec<(f64, f64)> {
         .map(|(p, c)| match p.kind {
             PartKind::Absorbed => (0.0, sink),
             PartKind::Grown => {
-                // A part whose depth is not known (a level left unreached) takes the
-                // whole window rather than none.
-                let share = if deepest > 0.0 && c.depth.is_finite() {
+                let share = if deepest > 0.0 {
                     (c.depth / deepest).clamp(SHALLOWEST, 1.0)
                 } else {
                     1.0

@@ -32,7 +32,7 @@ impl Triangulation {
             dist: vec![f64::INFINITY; n],
             origin: vec![usize::MAX; n],
             done: vec![false; n],
-            frozen: Vec::new(),
+            frozen: vec![false; n],
             heap: BinaryHeap::new(),
         };
         for &src in sources {
@@ -91,7 +91,7 @@ impl Triangulation {
                          heap: &mut BinaryHeap<Node>,
                          dist: &mut [f64],
                          origin: &mut [usize]| {
-                if nd < dist[w] && !frozen.get(w).copied().unwrap_or(false) {
+                if nd < dist[w] && !frozen[w] {
                     dist[w] = nd;
                     origin[w] = from;
                     heap.push(Node(nd, w));
