@@ -1,6 +1,11 @@
 use super::*;
 use crate::geometry::polygon::chain_length;
 
+/// The ring through the points given as (x, y).
+fn ring_of(points: &[(f64, f64)]) -> Vec<Point> {
+    points.iter().map(|&(x, y)| Point::new(x, y)).collect()
+}
+
 /// A `w` × `h` rectangle from the origin, counter-clockwise, with a vertex every unit along
 /// its sides (as a resampled outline is).
 pub(super) fn unit_rectangle(w: usize, h: usize) -> Vec<Point> {
@@ -16,7 +21,7 @@ pub(super) fn unit_rectangle(w: usize, h: usize) -> Vec<Point> {
 /// A U-shaped polygon (counter-clockwise): the way from one arm's tip to the other's must
 /// go round the inner corners (2,1) and (3,1)... here (1,3) and (2,3) in y-up terms.
 fn u_shape() -> Vec<Point> {
-    [
+    ring_of(&[
         (0.0, 0.0),
         (3.0, 0.0),
         (3.0, 3.0),
@@ -25,10 +30,7 @@ fn u_shape() -> Vec<Point> {
         (1.0, 1.0),
         (1.0, 3.0),
         (0.0, 3.0),
-    ]
-    .iter()
-    .map(|&(x, y)| Point::new(x, y))
-    .collect()
+    ])
 }
 
 /// The simple stupid funnel, which restarts from the apex each time it moves (quadratic in
@@ -303,7 +305,7 @@ fn distances_bound_the_geodesic() {
 /// A 10 × 10 square slit open from the middle of its right side to (4, 5): the ring passes
 /// (10, 5) twice, below the slit (vertex 2) and above it (vertex 4).
 fn slit_square() -> Vec<Point> {
-    [
+    ring_of(&[
         (0.0, 0.0),
         (10.0, 0.0),
         (10.0, 5.0),
@@ -311,10 +313,7 @@ fn slit_square() -> Vec<Point> {
         (10.0, 5.0),
         (10.0, 10.0),
         (0.0, 10.0),
-    ]
-    .iter()
-    .map(|&(x, y)| Point::new(x, y))
-    .collect()
+    ])
 }
 
 #[test]
@@ -334,11 +333,10 @@ fn a_path_from_a_slits_side_starts_on_that_side() {
     assert!((len(t.shortest_path_from_edge(3, on, below)) - (3.0 + 5f64.hypot(3.0))).abs() < 1e-9);
 }
 
-#[test]
-fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
-    // Two 4 × 4 squares touching at the corner (4, 4), one ring passing it twice (vertices 2
-    // and 6): earcut triangulates each square on its own, two pieces that share a point only.
-    let ring: Vec<Point> = [
+/// Two 4 × 4 squares touching at the corner (4, 4), one ring passing it twice (vertices 2
+/// and 6).
+fn two_squares() -> Vec<Point> {
+    ring_of(&[
         (0.0, 0.0),
         (4.0, 0.0),
         (4.0, 4.0),
@@ -347,11 +345,13 @@ fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
         (4.0, 8.0),
         (4.0, 4.0),
         (0.0, 4.0),
-    ]
-    .iter()
-    .map(|&(x, y)| Point::new(x, y))
-    .collect();
-    let t = Triangulation::new(&ring).expect("triangulates");
+    ])
+}
+
+#[test]
+fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
+    // Earcut triangulates each square on its own, two pieces that share a point only.
+    let t = Triangulation::new(&two_squares()).expect("triangulates");
     // From the first square's corner (0, 0) to (7, 5) in the second, through (4, 4).
     let path = t
         .shortest_path_from_vertex(0, Point::new(7.0, 5.0))
@@ -363,22 +363,8 @@ fn a_path_between_two_pieces_that_touch_goes_through_the_point_they_share() {
 
 #[test]
 fn distances_go_on_into_a_piece_that_touches_at_a_point_the_ring_passes_twice() {
-    // The two squares of the test above: the ring passes (4, 4) as vertices 2 and 6, and the
-    // second square's triangles hold only vertex 6 of the two.
-    let ring: Vec<Point> = [
-        (0.0, 0.0),
-        (4.0, 0.0),
-        (4.0, 4.0),
-        (8.0, 4.0),
-        (8.0, 8.0),
-        (4.0, 8.0),
-        (4.0, 4.0),
-        (0.0, 4.0),
-    ]
-    .iter()
-    .map(|&(x, y)| Point::new(x, y))
-    .collect();
-    let t = Triangulation::new(&ring).expect("triangulates");
+    // The second square's triangles hold only vertex 6 of the two passes of (4, 4).
+    let t = Triangulation::new(&two_squares()).expect("triangulates");
     let d = t.distances_from(&[0]);
     // Every vertex is reached, the far square through the shared corner (4, 4).
     let want = [
@@ -388,7 +374,7 @@ fn distances_go_on_into_a_piece_that_touches_at_a_point_the_ring_passes_twice() 
         32f64.sqrt() + 4.0,
         2.0 * 32f64.sqrt(),
     ];
-    for (i, w) in [0, 1, 2, 3, 4].into_iter().zip(want) {
+    for (i, w) in want.into_iter().enumerate() {
         assert!((d[i] - w).abs() < 1e-9, "vertex {i}: {d:?}");
     }
     assert!((d[6] - 32f64.sqrt()).abs() < 1e-9, "{d:?}");
@@ -400,7 +386,7 @@ fn a_path_between_pieces_that_do_not_meet_goes_through_the_pieces_between() {
     // Three 4 × 4 squares corner to corner along the diagonal, one ring passing (4, 4) and
     // (8, 8) twice each: the first and the last square share no point, so a path between
     // them goes through the middle square, in by (4, 4) and out by (8, 8).
-    let ring: Vec<Point> = [
+    let ring = ring_of(&[
         (0.0, 0.0),
         (4.0, 0.0),
         (4.0, 4.0),
@@ -413,10 +399,7 @@ fn a_path_between_pieces_that_do_not_meet_goes_through_the_pieces_between() {
         (4.0, 8.0),
         (4.0, 4.0),
         (0.0, 4.0),
-    ]
-    .iter()
-    .map(|&(x, y)| Point::new(x, y))
-    .collect();
+    ]);
     let t = Triangulation::new(&ring).expect("triangulates");
     let q = Point::new(11.0, 10.0);
     let want = 2.0 * 32f64.sqrt() + 13f64.sqrt();

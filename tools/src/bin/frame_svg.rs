@@ -50,22 +50,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for r in m.overlap().core.iter().flatten() {
         s += &poly(r, "#ddd", "none");
     }
+    let rings = m.rings_at(t);
     // The frame filled (nonzero, as the written file is) in a light blue over the core:
     // bare core shows plain grey.
-    let d: String = m
-        .rings_at(t)
-        .iter()
-        .filter(|r| !r.is_empty())
-        .map(|r| {
-            let pts: Vec<String> = r.iter().map(|p| format!("{:.3},{:.3}", p.x, p.y)).collect();
-            format!("M{}Z", pts.join(" "))
-        })
-        .collect();
-    s += &format!("<path d=\"{d}\" fill=\"rgba(0,120,255,0.25)\" fill-rule=\"nonzero\"/>");
+    s += &format!(
+        "<path d=\"{}\" fill=\"rgba(0,120,255,0.25)\" fill-rule=\"nonzero\"/>",
+        svgmorph::output::path_data(&rings, 4)
+    );
     let colours = [
         "red", "blue", "green", "orange", "purple", "brown", "magenta", "teal",
     ];
-    for (i, r) in m.rings_at(t).iter().enumerate() {
+    for (i, r) in rings.iter().enumerate() {
         s += &poly(r, "none", colours[i % colours.len()]);
         for p in r {
             s += &format!(
@@ -79,7 +74,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     // Where the winding number is neither 0 nor the fill's sign (a fold), on a 400-row grid:
     // red squares.
-    let rings = m.rings_at(t);
     let total: f64 = rings
         .iter()
         .map(|r| svgmorph::geometry::signed_area(r))
